@@ -382,6 +382,36 @@ def test_mean_axis_with_fixed_couplings_matches_eigenvalue_iteratively():
     assert kept.metadata["structural_mode"]["omega"] == pytest.approx(16.5)
 
 
+MEAN_AXIS_CASES = [(cond, rigid, fixed)
+                   for cond, fixes in (("hover", ({}, {"eta_p": 0.0, "eta_r": 0.0}, {"Leta": -0.6678})),
+                                       ("cruise", ({}, {"Leta": -41.32}, {"Yeta": 0.0, "Neta": -49.29})))
+                   for rigid in ("published", "table_b")
+                   for fixed in fixes]
+
+
+@pytest.mark.parametrize("condition, rigid, fixed", MEAN_AXIS_CASES)
+def test_mean_axis_eigenvalue_match_converges_on_every_published_model(condition, rigid, fixed):
+    """The mean-axis mode's eigenvalue equals the multi-body one to the Newton bound on every
+    published model, with either rigid model (the published file or Table B.2/B.5) and with free
+    or fixed couplings (those Tables B.2/B.5 fixed or eliminated), in a few quadratic steps.
+
+    Independent check: the eigenvalues of the converged matrix (numpy) against the multi-body
+    model's. The Newton iteration uses no generic solver, so this holds with any scipy."""
+    mb = load_model(f"{condition}_latdir_multibody")
+    rb = {"published": lambda: load_model(f"{condition}_latdir_rigid"),
+          "table_b": hover_rigid if condition == "hover" else cruise_rigid}[rigid]()
+    ma = to_mean_axis(mb, rb, fixed=fixed)
+    match = ma.metadata["structural_mode"]["matching"]
+    print(f"{condition} {rigid} fixed={fixed}: {match['iterations']} Newton steps in "
+          f"{match['outer_iterations']} refits, residual {match['residual']:.1e} rad/s")
+    lam_mb = [l for l in mb.eig() if l.imag > 5][0]
+    assert match["residual"] <= match["tolerance"] < 1e-9 * abs(lam_mb)
+    assert np.min(np.abs(ma.eig() - lam_mb)) <= 2 * match["tolerance"]
+    assert match["iterations"] <= 4 * match["outer_iterations"] + 4
+    for name, value in fixed.items():
+        assert ma.metadata["couplings"][name] == value
+
+
 # ------------------------------------------------------------------------------------ asymptote
 @pytest.mark.parametrize("condition, L_dlat_mb", [("hover", 0.0175), ("cruise", -0.044)])
 def test_high_frequency_asymptote_eqn_5_68(condition, L_dlat_mb):

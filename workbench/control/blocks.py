@@ -331,6 +331,13 @@ def loes_cost(fit: np.ndarray, data: np.ndarray) -> float:
     return float(20.0 / len(db) * np.sum(db ** 2 + 0.01745 * deg ** 2))
 
 
+#: Gauss-Newton steps after the trust-region fit of :func:`fit_inverse_plant` (2 parameters,
+#: linear convergence at the rate of the residual's curvature: 5-15 on the LCTR2 fits) and the
+#: relative cost increase a step may show and still be taken (the roundoff of the cost).
+INVERSE_FIT_POLISH_STEPS = 60
+INVERSE_FIT_COST_NOISE = 1e-12
+
+
 def fit_inverse_plant(plant: LinearModel, input: str, output: str, order: int = 0,
                       w_range: tuple[float, float] = (1.0, 10.0), n_points: int = 40,
                       name: str = "inverse") -> InversePlant:
@@ -366,21 +373,47 @@ def fit_inverse_plant(plant: LinearModel, input: str, output: str, order: int = 
         raise ArchitectureError(f"bare-airframe response {output}/{input} is zero in the fit range; "
                                 "give the inverse gain and time constant", f"model {plant.name!r}")
 
+    db, ph = 20.0 / math.log(10.0), math.sqrt(0.01745) * 180.0 / math.pi
+
     def residual(x, sign):
         fit = sign * math.exp(x[0]) / (1j * w * math.exp(x[1]) + 1.0)
         r = np.log(fit / data)
         # unwrap the phase error into (-pi, pi] so a sign flip is not a 360 deg error
-        ph = np.angle(np.exp(1j * r.imag))
-        return np.concatenate([20.0 / math.log(10.0) * r.real, math.sqrt(0.01745) * np.degrees(ph)])
+        return np.concatenate([db * r.real, ph * np.angle(np.exp(1j * r.imag))])
+
+    def jacobian(x, sign):
+        # d log(fit)/d(ln K) = 1, d log(fit)/d(ln T) = -j w T / (1 + j w T)
+        jwT = 1j * w * math.exp(x[1])
+        d = np.stack([np.ones_like(jwT), -jwT / (1.0 + jwT)], axis=1)
+        return np.concatenate([db * d.real, ph * d.imag])
 
     best = None
     for sign in (1.0, -1.0):
         for T0 in (0.05, 0.3, 1.0, 3.0, 10.0):
             K0 = float(np.median(np.abs(data) * np.abs(1j * w * T0 + 1.0)))
-            sol = least_squares(residual, [math.log(K0), math.log(T0)], args=(sign,),
-                                bounds=([-30.0, math.log(1e-4)], [30.0, math.log(1e3)]))
+            sol = least_squares(residual, [math.log(K0), math.log(T0)], jac=jacobian, args=(sign,),
+                                bounds=([-30.0, math.log(1e-4)], [30.0, math.log(1e3)]),
+                                xtol=1e-15, ftol=1e-15, gtol=1e-15, max_nfev=400)
             if best is None or sol.cost < best[0].cost - 1e-12:
                 best = (sol, sign)
+    sol, sign = best
+    # polish with Gauss-Newton steps until the optimality condition J^T r = 0 holds to
+    # roundoff: the fitted K, T are then a function of the plant alone, not of the solver's
+    # stopping point (its default tolerances left them ~1e-8 apart across BLAS builds)
+    x = sol.x.copy()
+    for _ in range(INVERSE_FIT_POLISH_STEPS):
+        r, J = residual(x, sign), jacobian(x, sign)
+        step = np.linalg.lstsq(J, -r, rcond=None)[0]
+        trial = np.clip(x + step, [-30.0, math.log(1e-4)], [30.0, math.log(1e3)])
+        rt = residual(trial, sign)
+        # near the optimum the cost changes by less than its own roundoff (~n eps): compare
+        # with a margin, or a correct step is refused on noise
+        if rt @ rt > r @ r * (1 + INVERSE_FIT_COST_NOISE):
+            break
+        x = trial
+        if np.max(np.abs(step)) <= 4 * np.finfo(float).eps * (1.0 + np.max(np.abs(x))):
+            break
+    sol.x = x
     sol, sign = best
     K, T = sign * math.exp(sol.x[0]), math.exp(sol.x[1])
     fit = K / (1j * w * T + 1.0)

@@ -479,6 +479,112 @@ def _pair_polynomial(pair) -> tuple[float, float]:
     return float(-(l1 + l2).real), float((l1 * l2).real)
 
 
+#: Newton iterations allowed to place the mode's eigenvalues (quadratic convergence from the
+#: multi-body (c, k) takes 3-5 on the published models; the limit only catches a lost track).
+EIGENVALUE_MATCH_MAX_ITER = 50
+#: Refits of the couplings allowed in :func:`to_mean_axis` when fixed aeroelastic couplings make
+#: the fit depend on omega^2 (the fixed point settles in 3-6 on the published models).
+MEAN_AXIS_MAX_OUTER = 50
+#: Converged when every matched eigenvalue is within this many of its rounding-error floors
+#: (``eps ||A||_F kappa``, ``kappa = ||w|| ||v|| / |w^H v|`` its condition number) of the
+#: target, or within ``EIGENVALUE_MATCH_RTOL |lambda|`` if that is larger: the eigenvalue of
+#: the converged matrix is not computable more closely than the floor, so a tighter bound
+#: could only stall.
+EIGENVALUE_MATCH_FLOOR_FACTOR = 100.0
+EIGENVALUE_MATCH_RTOL = 1e-13
+
+
+def _match_mode_eigenvalues(A_of, sensitivities, target_pair, start, where):
+    """Newton iteration placing a structural mode's eigenvalue pair at ``target_pair``.
+
+    Solves ``lambda_i(A(c, k)) = target_i`` for the mode's ``c = 2 zeta omega`` and
+    ``k = omega^2`` (two real equations: real and imaginary part of the upper root of a complex
+    pair, or the two roots of a real pair). ``A`` is affine in ``(c, k)`` with the constant
+    derivatives ``sensitivities = (dA/dc, dA/dk)``, so the Jacobian is exact: a simple
+    eigenvalue moves by ``d lambda = w^H dA v / (w^H v)`` (left/right eigenvectors ``w, v``).
+    Each target root is tracked as the nearest eigenvalue of the current matrix, so the
+    iteration does not depend on a participation ranking or on a generic solver's progress
+    heuristics. Steps are halved until the residual decreases (at most 30 times).
+
+    Parameters
+    ----------
+    A_of : callable
+        ``(c, k) -> A`` (state matrix, 1/s).
+    sensitivities : (ndarray, ndarray)
+        ``dA/dc`` (dimensionless) and ``dA/dk`` (s).
+    target_pair : (complex, complex)
+        The eigenvalues to place (rad/s): a conjugate pair or two real roots.
+    start : (float, float)
+        Initial ``(c, k)`` (1/s, 1/s^2), the multi-body mode's.
+    where : str
+        Location for error messages.
+
+    Returns
+    -------
+    (ndarray, dict)
+        ``(c, k)`` and ``{"iterations", "residual", "tolerance"}`` (residual and tolerance in
+        rad/s, the largest eigenvalue error and the convergence bound).
+
+    Raises
+    ------
+    ModelError
+        The iteration does not converge, or the tracked eigenvalue is defective.
+    """
+    targets = np.asarray(target_pair, dtype=complex)
+    complex_pair = abs(targets[0].imag) > 1e-9 * max(1.0, abs(targets[0]))
+    if complex_pair and targets[0].imag < 0:
+        targets = targets.conj()
+    targets = targets[:1] if complex_pair else targets
+    dA = np.stack(sensitivities)
+
+    def solve(ck):
+        A = A_of(ck)
+        lam, W, V = sla.eig(A, left=True, right=True)
+        picked = []
+        for t in targets:                      # nearest, and distinct for a real pair
+            order = np.argsort(np.abs(lam - t))
+            picked.append(next(int(j) for j in order if int(j) not in picked))
+        lam_p, W_p, V_p = lam[picked], W[:, picked], V[:, picked]
+        wv = np.einsum("ik,ik->k", W_p.conj(), V_p)
+        if np.any(np.abs(wv) < 1e-14 * np.linalg.norm(W_p, axis=0) * np.linalg.norm(V_p, axis=0)):
+            raise ModelError("the structural eigenvalue is defective (a double root): it cannot be "
+                             "matched; use structural='multibody'", where)
+        err = lam_p - targets
+        kappa = np.linalg.norm(W_p, axis=0) * np.linalg.norm(V_p, axis=0) / np.abs(wv)
+        floor = EIGENVALUE_MATCH_FLOOR_FACTOR * np.finfo(float).eps * np.linalg.norm(A) * kappa
+        tol = float(np.max(np.maximum(floor, EIGENVALUE_MATCH_RTOL * np.abs(targets))))
+        dlam = np.einsum("ik,pij,jk->kp", W_p.conj(), dA, V_p) / wv[:, None]   # [root, parameter]
+        if complex_pair:
+            r, J = np.array([err[0].real, err[0].imag]), np.array([dlam[0].real, dlam[0].imag])
+        else:
+            r, J = err.real, dlam.real
+        return r, J, float(np.max(np.abs(err))), tol
+
+    ck = np.asarray(start, dtype=float)
+    r, J, size, tol = solve(ck)
+    for iteration in range(1, EIGENVALUE_MATCH_MAX_ITER + 1):
+        if size <= tol:
+            return ck, {"iterations": iteration - 1, "residual": size, "tolerance": tol}
+        try:
+            step = np.linalg.solve(J, -r)
+        except np.linalg.LinAlgError:
+            break
+        for _ in range(30):
+            trial = ck + step
+            r_t, J_t, size_t, tol_t = solve(trial)
+            if size_t < size:
+                break
+            step = step / 2.0
+        else:
+            break
+        ck, r, J, size, tol = trial, r_t, J_t, size_t, tol_t
+    if size <= tol:
+        return ck, {"iterations": EIGENVALUE_MATCH_MAX_ITER, "residual": size, "tolerance": tol}
+    raise ModelError(f"could not match the structural eigenvalue {targets[0]:.4g} of the multi-body "
+                     f"model (Newton stopped {size:.2e} rad/s away, tolerance {tol:.1e}); use "
+                     "structural='multibody'", where)
+
+
 def _structural_block(c: float, k: float):
     return np.array([[-c, -k], [1.0, 0.0]])
 
@@ -729,8 +835,6 @@ def to_mean_axis(multibody: LinearModel, rigid: LinearModel, *, mode=DEFAULT_MOD
     ModelError
         The mode is not a mode, or the structural matching fails.
     """
-    import scipy.optimize as so
-
     func = "to_mean_axis"
     where = _where(func, multibody)
     rate, disp = structural_mode(multibody, mode, func)
@@ -762,23 +866,27 @@ def to_mean_axis(multibody: LinearModel, rigid: LinearModel, *, mode=DEFAULT_MOD
     else:
         c, k = -multibody.A[ir, ir], -multibody.A[ir, idp]
     theta = problem.identify(k)
+    matching = None
     if "omega" not in problem.fixed and structural == "eigenvalue":
-        for _ in range(50):
-            def mismatch(ck, theta=theta):
-                trial = multibody.replace(A=problem.assemble(theta, ck[0], ck[1])[0])
-                return np.array(_pair_polynomial(_mode_eigen(trial, rate, disp)[2])) - target
-            ck, _, ok, msg = so.fsolve(mismatch, [c, k], full_output=True, xtol=1e-13)
-            if ok != 1 or np.max(np.abs(mismatch(ck))) > 1e-8 * max(1.0, np.abs(target).max()):
-                raise ModelError(f"could not match the structural eigenvalue {target_pair[0]:.4g} of "
-                                 f"the multi-body model ({msg.strip()}); use structural='multibody'",
-                                 where)
-            c_new, k_new = float(ck[0]), float(ck[1])
+        newton_total = 0
+        # a fixed-point iteration between the couplings and the mode: the couplings are fitted
+        # with a / omega^2 free, so only fixed aeroelastic couplings (which do not scale with
+        # omega^2) make the pair (c, k) depend on the fit; converged when (c, k) repeat to 1e-12
+        for outer in range(1, MEAN_AXIS_MAX_OUTER + 1):
+            (c_new, k_new), matching = _match_mode_eigenvalues(
+                lambda ck, theta=theta: problem.assemble(theta, ck[0], ck[1])[0],
+                problem.structural_sensitivities(theta), target_pair, (c, k), where)
             if problem.has_fixed_aeroelastic:
                 theta = problem.identify(k_new, start=theta)
             done = abs(k_new - k) <= 1e-12 * k and abs(c_new - c) <= 1e-12 * max(abs(c), 1.0)
             c, k = c_new, k_new
+            newton_total += matching["iterations"]
+            matching.update(iterations=newton_total, outer_iterations=outer)
             if done or not problem.has_fixed_aeroelastic:
                 break
+        else:
+            raise ModelError(f"the couplings and the structural mode did not settle in "
+                             f"{MEAN_AXIS_MAX_OUTER} refits; use structural='multibody'", where)
     A, B = problem.assemble(theta, c, k)
     m = multibody.n_inputs
     mean_axis = multibody.replace(A=A, B=B, C=np.zeros((0, A.shape[0])), D=np.zeros((0, m)), outputs=[])
@@ -809,7 +917,8 @@ def to_mean_axis(multibody: LinearModel, rigid: LinearModel, *, mode=DEFAULT_MOD
         "couplings": problem.named(theta, k),
         "fixed": dict(problem.fixed),
         "structural_mode": {"zeta": c / (2.0 * math.sqrt(k)), "omega": math.sqrt(k),
-                            "matched": "fixed" if "omega" in problem.fixed else structural},
+                            "matched": "fixed" if "omega" in problem.fixed else structural,
+                            **({"matching": matching} if matching else {})},
         "static_elastic_residual": problem.named_residual(theta, k),
         "influence_coefficients": phis,
         "dropped_outputs": dropped,
@@ -948,6 +1057,18 @@ class _MeanAxisFit:
         A[np.ix_([self.ir, self.idp], [self.ir, self.idp])] = _structural_block(c, k)
         B[self.ir] = self.BE
         return A, B
+
+    def structural_sensitivities(self, theta):
+        """``(dA/dc, dA/dk)`` of :meth:`assemble` at fixed ``theta``: ``A`` is affine in the
+        mode's ``c = 2 zeta omega`` and ``k = omega^2`` (free couplings are stored as ``a / k``)."""
+        n = self.mb.n_states
+        dA_dc, dA_dk = np.zeros((n, n)), np.zeros((n, n))
+        dA_dc[self.ir, self.ir] = -1.0
+        dA_dk[self.ir, self.idp] = -1.0
+        for nm, x in zip(self.free, theta):
+            if nm in self.a_names:
+                dA_dk[self.rest[self.rows[self.a_names.index(nm)]], self.idp] = x
+        return dA_dc, dA_dk
 
     def named(self, theta, k, free_only=False) -> dict[str, float]:
         vals = self.values(theta, k)
