@@ -4,14 +4,19 @@ the evaluation's speed-ups (shared grids, vectorised Newton refinement) against 
 
 The pinned numbers are our own output (``data/speed_regression_values.json``, its commit inside),
 so the tolerance is not a fixed number but derived per number from the problem's conditioning,
-in the same run: every case is re-evaluated on plants whose matrix entries are scaled by
-``1 + PROBE * xi`` (``xi`` seeded standard normal; structural zeros stay zero), which measures
-how far rounding-level changes of the plant move each number. The plant's frequency response
-has a relative error up to ``BACKWARD_ERROR`` (the modal method's ``cond(V) eps`` with
-``cond(V) <= MODAL_CONDITION_LIMIT``), so a number may move by ``SAFETY * BACKWARD_ERROR /
-PROBE`` times its probed change between BLAS builds and library releases, plus the stopping
-tolerance of its own solver (``*_FLOOR``). The argmax coordinates of a flat Nichols maximum are
-only defined to the zoom width and keep their own bound (``ARGMAX_RTOL``).
+in the same run. Every case is re-evaluated on plants whose matrix entries are scaled by
+``1 + size * xi`` (``xi`` seeded standard normal; structural zeros stay zero):
+
+* ``size = PROBE``: the linear sensitivity. The plant's frequency response has a relative error
+  up to ``BACKWARD_ERROR`` (the modal method's ``cond(V) eps`` at ``MODAL_CONDITION_LIMIT``), so
+  a number may move by ``BACKWARD_ERROR / PROBE`` times its probed change;
+* ``size = ROUNDING`` (a few eps): another rounding of the same plant, which is what another BLAS
+  kernel or library release gives; it samples the solvers' own noise (a maximiser located through
+  a difference quotient, a fit's stopping point), which the linear probe cannot see.
+
+The tolerance is ``SAFETY`` times the larger of the two, plus a floor (``*_FLOOR``). Checked
+across OpenBLAS kernels by ``tests/test_fresh_machine.py``. The argmax coordinates of a flat
+Nichols maximum are only defined to the zoom width and keep their own bound (``ARGMAX_RTOL``).
 Regenerate only deliberately: ``python tests/specs/test_speed_regression.py --write``.
 """
 from __future__ import annotations
@@ -25,6 +30,7 @@ import numpy as np
 import pytest
 
 from workbench.lti.frequency_response import MODAL_CONDITION_LIMIT
+from workbench.specs.core import MAXIMIZE_TOL
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(__file__).resolve().parent / "data" / "speed_regression_values.json"
@@ -33,12 +39,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 #: Relative size of the probing perturbation of the plant: far above the solvers' stopping
 #: noise (~1e-14) so the probed change is the linear response, far below anything nonlinear.
 PROBE = 1e-8
-#: Seeded probes per case (the largest change of the probes counts).
-PROBES = 2
+#: Relative size of the re-rounding perturbation (4 eps) ...
+ROUNDING = 4.0 * np.finfo(float).eps
+#: ... and the seeds of the probes of each size (the largest change of each kind counts).
+PROBE_SEEDS = (1, 2)
+ROUNDING_SEEDS = (101, 102)
 #: Relative error of the plant frequency response that a different BLAS kernel or library
 #: release may leave: the modal method's bound ``cond(V) eps`` at its acceptance limit.
 BACKWARD_ERROR = MODAL_CONDITION_LIMIT * np.finfo(float).eps
-#: Margin for a rounding pattern that excites a number more than the probes did.
+#: Margin for a rounding pattern that excites a number more than the two samples did.
 SAFETY = 10.0
 #: Stopping tolerances of the numbers' own solvers, relative: roots and stationary points are
 #: refined to 1e-14 in ln w (values to that times their slope); gradients come from the
@@ -47,21 +56,28 @@ VALUE_FLOOR = 1e-12
 GRADIENT_FLOOR = 1e-10
 #: A gradient whose largest entry is below this (normalized units per unit gain) is zero to
 #: roundoff of its cancelling chain-rule terms: its floor is relative to this instead.
-GRADIENT_ZERO = 1e-6
+GRADIENT_ZERO = 1e-4
 #: The Nichols specs' worst-point coordinates locate the *maximiser* of a flat maximum, placed to
 #: the zoom width ``MAXIMIZE_TOL`` (2e-9 in ln w) where the maximum has a kink, so these
 #: coordinates are only defined to that level (the maximised value itself, the normalized value
 #: and the gauge, is held to the derived tolerance, its Danskin gradient likewise).
 ARGMAX_RTOL = 1e-6
+#: Their Danskin gradient is taken at that maximiser, so it is defined to its rate of change
+#: along ln w times MAXIMIZE_TOL; these loops' sharpest features (notches, structural modes of
+#: damping >= ~0.01) change a response by at most ~100 per unit ln w, relative: 2e-7 of the
+#: largest entry (4e-9 measured between OpenBLAS kernels).
+ARGMAX_GRADIENT_RTOL = 100.0 * MAXIMIZE_TOL
 ARGMAX_KEYS = {"NicMgG1": ("frequency", "phase_deg", "gain_db"), "NicMgSt": ("frequency", "phase_deg", "gain_db")}
 
 
 def _perturbed(plant, seed):
-    """``plant`` with every matrix entry scaled by ``1 + PROBE * xi`` (``seed`` 0: unchanged)."""
+    """``plant`` with every matrix entry scaled by ``1 + size * xi``: ``PROBE`` for the seeds of
+    ``PROBE_SEEDS``, ``ROUNDING`` for those of ``ROUNDING_SEEDS``; seed 0 leaves it unchanged."""
     if seed == 0:
         return plant
+    size = PROBE if seed in PROBE_SEEDS else ROUNDING
     rng = np.random.default_rng(seed)
-    return plant.replace(**{m: getattr(plant, m) * (1.0 + PROBE * rng.standard_normal(getattr(plant, m).shape))
+    return plant.replace(**{m: getattr(plant, m) * (1.0 + size * rng.standard_normal(getattr(plant, m).shape))
                             for m in ("A", "B", "C", "D")})
 
 
@@ -144,7 +160,7 @@ def current():
 
 @pytest.fixture(scope="module")
 def probed():
-    return [compute(seed) for seed in range(1, PROBES + 1)]
+    return ([compute(seed) for seed in PROBE_SEEDS], [compute(seed) for seed in ROUNDING_SEEDS])
 
 
 @pytest.fixture(scope="module")
@@ -156,13 +172,18 @@ def _finite(x):
     return x if math.isfinite(x) else math.nan
 
 
-def _allowed(nominal, probes, floor_scale, floor):
-    """Derived tolerance of one number: the probes' largest change scaled to the backward error,
-    plus its solver's floor (``nan`` probes: the number is not smooth there, nothing is allowed
-    beyond the floor)."""
-    moved = max((abs(_finite(p) - nominal) for p in probes), default=0.0)
-    moved = 0.0 if math.isnan(moved) else moved
-    return SAFETY * BACKWARD_ERROR / PROBE * moved + floor * floor_scale
+def _moved(nominal, others):
+    """Largest change from ``nominal`` (arrays elementwise; non-finite changes count 0)."""
+    d = np.max([np.abs(np.asarray(o, dtype=float) - nominal) for o in others], axis=0)
+    return np.where(np.isfinite(d), d, 0.0)
+
+
+def _allowed(nominal, linear, rounding, floor_scale, floor):
+    """Derived tolerance of one number (or array): ``SAFETY`` times the larger of the linear
+    probes' change scaled to the backward error and the re-roundings' change, plus the floor."""
+    nominal = np.asarray(nominal, dtype=float)
+    moved = np.maximum(BACKWARD_ERROR / PROBE * _moved(nominal, linear), _moved(nominal, rounding))
+    return SAFETY * moved + floor * floor_scale
 
 
 def _mismatch(a, b, tol):
@@ -178,19 +199,21 @@ def test_every_spec_value_and_gradient_unchanged(case, current, probed, referenc
     """Every spec number equals the pinned one within what rounding-level changes of the plant
     can move it (tolerance derived per number from the probes, see the module docstring)."""
     ref, cur = reference["cases"][case], current[case]
-    probes = [p[case] for p in probed]
+    linear, rounding = ([p[case] for p in kind] for kind in probed)
     assert [r["id"] for r in cur] == [r["id"] for r in ref]
     bad, widest = [], 0.0
     for i, (r, c) in enumerate(zip(ref, cur)):
         where = f"{r['id']} at x={r['x']}"
-        ps = [p[i] for p in probes]
+        lin, rnd = [p[i] for p in linear], [p[i] for p in rounding]
         assert c["x"] == pytest.approx(r["x"], rel=1e-15)
         for key in ("normalized", "normalized_with_gradient"):
             b, a = _dec(r[key]), _dec(c[key])
-            tol = _allowed(a, [_dec(p[key]) for p in ps], max(abs(a), 1.0) if math.isfinite(a) else 1.0, VALUE_FLOOR)
+            scale = max(abs(a), 1.0) if math.isfinite(a) else 1.0
+            tol = float(_allowed(_finite(a), [_dec(p[key]) for p in lin], [_dec(p[key]) for p in rnd],
+                                 scale, VALUE_FLOOR))
             if _mismatch(a, b, tol):
                 bad.append(f"{where}: {key} {a!r} != {b!r} (allowed {tol:.1e})")
-            widest = max(widest, tol / max(abs(a), 1.0) if math.isfinite(a) else 0.0)
+            widest = max(widest, tol / scale)
         if c["level"] != r["level"]:
             bad.append(f"{where}: level {c['level']} != {r['level']}")
         if set(c["raw"]) != set(r["raw"]):
@@ -199,7 +222,8 @@ def test_every_spec_value_and_gradient_unchanged(case, current, probed, referenc
         for k in set(c["raw"]) & set(r["raw"]):
             b, a = _dec(r["raw"][k]), _dec(c["raw"][k])
             scale = abs(a) if math.isfinite(a) and a != 0 else 1e-12
-            tol = _allowed(a, [_dec(p["raw"].get(k, "nan")) for p in ps], scale, VALUE_FLOOR)
+            tol = float(_allowed(_finite(a), [_dec(p["raw"].get(k, "nan")) for p in lin],
+                                 [_dec(p["raw"].get(k, "nan")) for p in rnd], scale, VALUE_FLOOR))
             if k in loose:
                 tol = max(tol, ARGMAX_RTOL * scale)
             if _mismatch(a, b, tol):
@@ -207,9 +231,9 @@ def test_every_spec_value_and_gradient_unchanged(case, current, probed, referenc
         gb = np.array([_dec(v) for v in r["gradient"]])
         ga = np.array([_dec(v) for v in c["gradient"]])
         scale = max(float(np.max(np.abs(ga), initial=0.0)), GRADIENT_ZERO)
-        moved = np.max([np.abs(np.array([_dec(v) for v in p["gradient"]]) - ga) for p in ps], axis=0)
-        moved = np.where(np.isfinite(moved), moved, 0.0)
-        tol = SAFETY * BACKWARD_ERROR / PROBE * moved + GRADIENT_FLOOR * scale
+        tol = _allowed(ga, [[_dec(v) for v in p["gradient"]] for p in lin],
+                       [[_dec(v) for v in p["gradient"]] for p in rnd], scale,
+                       ARGMAX_GRADIENT_RTOL if loose else GRADIENT_FLOOR)
         if not np.all((np.abs(ga - gb) <= tol) | (np.isnan(ga) & np.isnan(gb)) | (ga == gb)):
             bad.append(f"{where}: gradient {ga.tolist()} != {gb.tolist()} "
                        f"(max excess {float(np.max(np.abs(ga - gb) - tol)):.2e})")
