@@ -1,4 +1,6 @@
 """Tip mass, flap-torsion coupling, pinned nacelle and tension from both ends."""
+import math
+
 import numpy as np
 import pytest
 import scipy.optimize
@@ -52,12 +54,18 @@ def test_flap_torsion_coupling_matches_rayleigh_ritz(cg_offset):
 
 
 def test_pinned_nacelle_has_rigid_rotation_modes():
-    """A beam pinned at its centre node (Sec. 2.5.11.2, 3.2.1) rotates freely about axes 2, 3."""
+    """A beam pinned at its centre node (Sec. 2.5.11.2, 3.2.1) rotates freely about axes 2, 3.
+
+    The two rigid rotations have zero frequency to roundoff: a zero eigenvalue of the
+    generalised problem is computed to ``n eps lambda_max`` (n degrees of freedom), so its
+    (signed) frequency to ``sqrt(n eps) omega_max``."""
     beam = uniform_beam(2.0, 3.0, 50.0, 80.0, 40.0, 0.3, n_elements=4, connection_node=2)
     modes = beam.modes(boundary="pinned", n_modes=3)
     assert modes.labels[:2] == ("rigid (lag)", "rigid (flap)") or \
         modes.labels[:2] == ("rigid (flap)", "rigid (lag)")
-    np.testing.assert_allclose(modes.frequencies[:2], 0.0, atol=1e-5)
+    every = beam.modes(boundary="pinned", n_modes=modes.shapes.shape[0] - 4)   # all but the pin's
+    zero = math.sqrt(len(every.frequencies) * np.finfo(float).eps) * every.frequencies.max()
+    np.testing.assert_allclose(modes.frequencies[:2], 0.0, atol=zero)
     flap = modes.shapes[:, [i for i, s in enumerate(modes.labels) if s == "rigid (flap)"][0]]
     w = flap[[6 * i + 2 for i in range(5)]]
     # rigid rotation about the centre: w linear through zero at node 2, slopes all equal
