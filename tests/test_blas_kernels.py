@@ -19,10 +19,10 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 SENSITIVE = ["tests/specs/test_speed_regression.py", "tests/lti/test_structural.py"]
-#: Kernel asked for -> (the CPU flag it needs, the name OpenBLAS reports for it): the distinct
-#: x86-64 kernels of OpenBLAS's DYNAMIC_ARCH builds (Zen and Cooperlake reuse Haswell and
-#: SkylakeX; Prescott runs the generic SSE kernel OpenBLAS calls Katmai).
-KERNELS = {"Prescott": ("sse3", "Katmai"), "Nehalem": ("sse4_2", "Nehalem"),
+#: Kernel asked for -> (the /proc/cpuinfo flag it needs, "pni" being SSE3; the name OpenBLAS
+#: reports for it): the distinct x86-64 kernels of OpenBLAS's DYNAMIC_ARCH builds (Zen and
+#: Cooperlake reuse Haswell and SkylakeX; Prescott runs the generic kernel OpenBLAS calls Katmai).
+KERNELS = {"Prescott": ("pni", "Katmai"), "Nehalem": ("sse4_2", "Nehalem"),
            "Sandybridge": ("avx", "Sandybridge"), "Haswell": ("avx2", "Haswell"),
            "SkylakeX": ("avx512f", "SkylakeX")}
 
@@ -55,8 +55,10 @@ def test_sensitive_numbers_hold_on_every_openblas_kernel(kernel):
     if flag not in _cpu_flags():
         pytest.skip(f"this CPU lacks {flag}: cannot run the {kernel} kernel")
     env = {**os.environ, "OPENBLAS_CORETYPE": kernel, "OPENBLAS_VERBOSE": "2", "OPENBLAS_NUM_THREADS": "1"}
+    # OpenBLAS names its kernel on stderr when it loads (pytest's capture would swallow it)
+    probe = subprocess.run([sys.executable, "-c", "import numpy, scipy.linalg"], env=env,
+                           capture_output=True, text=True, timeout=120)
+    assert f"Core: {reported}" in probe.stderr, f"OpenBLAS did not load the {kernel} kernel: {probe.stderr}"
     proc = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *SENSITIVE],
                           cwd=ROOT, env=env, capture_output=True, text=True, timeout=900)
-    out = proc.stdout + proc.stderr
-    assert f"Core: {reported}" in out, f"OpenBLAS did not report the {kernel} kernel:\n{out[-2000:]}"
-    assert proc.returncode == 0, out[-6000:]
+    assert proc.returncode == 0, (proc.stdout + proc.stderr)[-6000:]

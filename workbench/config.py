@@ -11,6 +11,8 @@ set: a NaN in a design file is always a typo.
 """
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import math
 import os
 import tempfile
@@ -110,6 +112,46 @@ def _construct(loader: _LocatingLoader, node: yaml.Node, path: str, allow_nonfin
     return value
 
 
+#: The input-file records open in this context (see :func:`recording_inputs`).
+_RECORDS: contextvars.ContextVar[tuple[set, ...]] = contextvars.ContextVar("workbench_input_records", default=())
+
+
+@contextlib.contextmanager
+def recording_inputs():
+    """Record every input file read inside the ``with`` block.
+
+    Every loader of input data (:func:`load_yaml`, airfoil tables, mode-shape files) reports the
+    files it reads through :func:`note_input`, so a cache can be keyed on the content of
+    everything a result depends on, includes and tables as well as the top-level file.
+
+    Yields
+    ------
+    set of Path
+        The resolved paths read so far; complete when the block ends.
+    """
+    seen: set[Path] = set()
+    token = _RECORDS.set(_RECORDS.get() + (seen,))
+    try:
+        yield seen
+    finally:
+        _RECORDS.reset(token)
+
+
+def note_input(path: str | os.PathLike) -> None:
+    """Report an input file read to every open :func:`recording_inputs` block.
+
+    Parameters
+    ----------
+    path : path-like
+        The file read.
+    """
+    records = _RECORDS.get()
+    if records:
+        resolved = Path(path).resolve()
+        for seen in records:
+            seen.add(resolved)
+
+
 def load_yaml(path: str | os.PathLike, allow_nonfinite: bool = False) -> Any:
     """Read a YAML file into located containers.
 
@@ -136,6 +178,7 @@ def load_yaml(path: str | os.PathLike, allow_nonfinite: bool = False) -> Any:
         text = path.read_text()
     except OSError as exc:
         raise ConfigError(f"cannot read file ({exc.strerror})", str(path)) from None
+    note_input(path)
     return loads_yaml(text, source=str(path), allow_nonfinite=allow_nonfinite)
 
 

@@ -37,6 +37,30 @@ def test_plant_section_is_cached_by_content(tmp_path):
         plant_from_design_section({"aircraft": "missing.yaml"}, tmp_path)
 
 
+def test_plant_cache_sees_an_edited_included_file(tmp_path):
+    """The cache is keyed on every file the plant was built from: editing the rotor file that the
+    aircraft file includes (not the aircraft file) trims afresh, and the new plant differs; a
+    damaged cache entry is rebuilt, not trusted."""
+    models = Path(__file__).parents[2] / "models"
+    (tmp_path / "examples").mkdir()
+    (tmp_path / "rotors").mkdir()
+    shutil.copy(models / "examples" / "tiltrotor_rigid_rotors.yaml", tmp_path / "examples" / "tr.yaml")
+    rotor = tmp_path / "rotors" / "tiltrotor_3blade.yaml"
+    shutil.copy(models / "rotors" / "tiltrotor_3blade.yaml", rotor)
+    section = {"aircraft": "examples/tr.yaml"}
+    first = plant_from_design_section(section, tmp_path)
+    manifests = list((tmp_path / "reports" / ".cache").glob("*.inputs.json"))
+    assert len(manifests) == 1 and str(rotor.resolve()) in manifests[0].read_text()
+    assert np.array_equal(plant_from_design_section(section, tmp_path).A, first.A)
+    rotor.write_text(rotor.read_text().replace("lift_slope: 5.73", "lift_slope: 6.2"))
+    edited = plant_from_design_section(section, tmp_path)
+    assert not np.allclose(edited.A, first.A)
+    # the rebuilt entry replaced the stale one under the same name (same top-level file)
+    assert len(list((tmp_path / "reports" / ".cache").glob("*.npz"))) == 1
+    manifests[0].write_text("{not json")
+    assert np.array_equal(plant_from_design_section(section, tmp_path).A, edited.A)
+
+
 TILTROTOR = Path(__file__).parents[2] / "models" / "examples" / "tiltrotor_point_force.yaml"
 
 

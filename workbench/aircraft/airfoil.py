@@ -51,7 +51,7 @@ from typing import Any, Callable
 import casadi as ca
 import numpy as np
 
-from workbench.config import check_keys, load_yaml, where
+from workbench.config import check_keys, load_yaml, note_input, where
 from workbench.errors import ConfigError
 
 Coefficient = Callable[[Any, Any], Any]
@@ -371,6 +371,7 @@ def load_airfoil_csv(path: str | Path, name: str | None = None) -> Airfoil:
             rows = list(csv.DictReader(fh))
     except OSError as exc:
         raise ConfigError(f"cannot read airfoil table ({exc.strerror})", str(path)) from None
+    note_input(path)
     needed = ("alpha_deg", "mach", "cl", "cd")
     if not rows or any(col not in rows[0] for col in needed):
         raise ConfigError(f"airfoil table needs columns {', '.join(needed)} (optional cm)",

@@ -88,6 +88,7 @@ import numpy as np
 import scipy.linalg
 
 from workbench.aircraft.beam_data import BeamData, load_beam_data, uniform_beam_data
+from workbench.config import note_input
 from workbench.errors import ConfigError, ModelError
 
 #: Gauss-Legendre points and weights mapped to (0, 1) (Table 2.1 on (-1, 1)).
@@ -925,6 +926,7 @@ class ModalBeam:
                                            else None, ndmin=2), None
         except (OSError, ValueError) as exc:
             raise ConfigError(f"cannot read mode shapes ({exc})", str(path)) from None
+        note_input(path)
         try:
             return cls(beam, shapes, damping_ratio, freqs, rotation_speed)
         except ModelError as exc:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from importlib import metadata
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -17,7 +18,7 @@ import pandas as pd
 from workbench.aircraft.aircraft_data import load_aircraft
 from workbench.aircraft.linearize import linearize
 from workbench.aircraft.trim import TrimCondition, trim
-from workbench.config import check_keys, where
+from workbench.config import atomic_write, check_keys, recording_inputs, where
 from workbench.errors import ConfigError, WorkbenchError
 from workbench.lti.linear_model import LinearModel
 
@@ -137,10 +138,13 @@ def modes_command(model_path, speed_kt: float = 0.0) -> pd.DataFrame:
 def plant_from_design_section(section: Any, base_dir, source: str = "<plant>") -> LinearModel:
     """The plant of a design file's ``plant: {aircraft: ..., condition: {...}}`` section.
 
-    Trimmed and linearized on demand and cached under ``<base_dir>/reports/.cache/`` by the
-    SHA-256 of the model file's content, the condition and ``reduce``. The cache holds the
-    model before ``drop_states`` is applied, so designs that differ only in the states they
-    drop share one entry and the key needs no ``drop_states``.
+    Trimmed and linearized on demand and cached under ``<base_dir>/reports/.cache/``. An entry
+    is named by the SHA-256 of the model file's content, the condition, ``reduce`` and the code
+    that builds plants (:func:`_plant_key`), and holds beside the model the content digest of
+    every file the build read (``<entry>.inputs.json``: the model file, the files it includes,
+    airfoil tables, mode shapes); it is used only while all of them are unchanged, so editing an
+    included airfoil file trims afresh. The cache holds the model before ``drop_states`` is
+    applied, so designs that differ only in the states they drop share one entry.
 
     Parameters
     ----------
@@ -176,21 +180,59 @@ def plant_from_design_section(section: Any, base_dir, source: str = "<plant>") -
                source)
     condition = dict(located_condition)
     reduce = list(section.get("reduce", []) or [])
-    key = hashlib.sha256(path.read_bytes() + json.dumps(
-        {"condition": condition, "reduce": reduce}, sort_keys=True).encode()).hexdigest()[:20]
-    cache = base / "reports" / ".cache" / f"{path.stem}_{key}.npz"
-    if cache.is_file():
-        model = LinearModel.load(cache)
-    else:
+    cache = base / "reports" / ".cache" / f"{path.stem}_{_plant_key(path, condition, reduce)}.npz"
+    model = _cached_plant(cache)
+    if model is None:
         nacelles = {str(k): float(v) for k, v in (condition.pop("nacelle_deg", {}) or {}).items()}
-        model = linearize_command(path, None, reduce=reduce or None, nacelle_deg=nacelles or None,
-                                  **{k: float(v) for k, v in condition.items()})
+        with recording_inputs() as inputs:
+            model = linearize_command(path, None, reduce=reduce or None, nacelle_deg=nacelles or None,
+                                      **{k: float(v) for k, v in condition.items()})
         cache.parent.mkdir(parents=True, exist_ok=True)
         model.save(cache)
+        manifest = {"inputs": {str(p): _file_digest(p) for p in sorted(inputs | {path.resolve()})}}
+        atomic_write(cache.with_suffix(".inputs.json"), json.dumps(manifest, indent=1) + "\n")
     if "drop_states" in section:
         model = apply_drop_states(model, section["drop_states"],
                                   where(section, "drop_states", source))
     return model
+
+
+def _file_digest(path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _code_digest() -> str:
+    """Digest of the package version and the source of the stages that build a plant (config,
+    lti, aircraft): a cached plant is stale when that code changes, installed or editable."""
+    root = Path(__file__).resolve().parents[1]
+    try:
+        version = metadata.version("workbench")
+    except metadata.PackageNotFoundError:
+        version = "unknown"
+    h = hashlib.sha256(version.encode())
+    for src in [root / "config.py", *sorted((root / "lti").glob("*.py")), *sorted((root / "aircraft").glob("*.py"))]:
+        h.update(src.name.encode() + src.read_bytes())
+    return h.hexdigest()
+
+
+def _plant_key(path: Path, condition: dict, reduce: list) -> str:
+    """The cache entry's name: model file content, condition, ``reduce`` and code digest."""
+    return hashlib.sha256(path.read_bytes() + json.dumps(
+        {"condition": condition, "reduce": reduce, "code": _code_digest()}, sort_keys=True).encode()).hexdigest()[:20]
+
+
+def _cached_plant(cache: Path) -> LinearModel | None:
+    """The cached plant, if its entry exists and every input file it recorded is unchanged."""
+    manifest_path = cache.with_suffix(".inputs.json")
+    if not (cache.is_file() and manifest_path.is_file()):
+        return None
+    try:
+        inputs = json.loads(manifest_path.read_text())["inputs"]
+        if any(not Path(p).is_file() or _file_digest(p) != digest for p, digest in inputs.items()):
+            return None
+        return LinearModel.load(cache)
+    except (OSError, ValueError, KeyError, TypeError, WorkbenchError):
+        return None          # a damaged entry is rebuilt, never trusted
 
 
 def apply_drop_states(plant: LinearModel, names: Any, location: str = "<plant>") -> LinearModel:
