@@ -21,10 +21,10 @@ ROOT = Path(__file__).resolve().parents[1]
 SENSITIVE = ["tests/specs/test_speed_regression.py", "tests/lti/test_structural.py"]
 #: Kernel asked for -> (the /proc/cpuinfo flag it needs, "pni" being SSE3; the name OpenBLAS
 #: reports for it): the distinct x86-64 kernels of OpenBLAS's DYNAMIC_ARCH builds (Zen and
-#: Cooperlake reuse Haswell and SkylakeX; Prescott runs the generic kernel OpenBLAS calls Katmai).
-KERNELS = {"Prescott": ("pni", "Katmai"), "Nehalem": ("sse4_2", "Nehalem"),
-           "Sandybridge": ("avx", "Sandybridge"), "Haswell": ("avx2", "Haswell"),
-           "SkylakeX": ("avx512f", "SkylakeX")}
+#: Cooperlake reuse Haswell and SkylakeX; OpenBLAS 0.3.31 reports Prescott's as Katmai).
+KERNELS = {"Prescott": ("pni", ("Prescott", "Katmai")), "Nehalem": ("sse4_2", ("Nehalem",)),
+           "Sandybridge": ("avx", ("Sandybridge",)), "Haswell": ("avx2", ("Haswell",)),
+           "SkylakeX": ("avx512f", ("SkylakeX",))}
 
 
 def _openblas_dynamic() -> bool:
@@ -58,7 +58,7 @@ def test_sensitive_numbers_hold_on_every_openblas_kernel(kernel):
     # OpenBLAS names its kernel on stderr when it loads (pytest's capture would swallow it)
     probe = subprocess.run([sys.executable, "-c", "import numpy, scipy.linalg"], env=env,
                            capture_output=True, text=True, timeout=120)
-    assert f"Core: {reported}" in probe.stderr, f"OpenBLAS did not load the {kernel} kernel: {probe.stderr}"
+    assert any(f"Core: {name}" in probe.stderr for name in reported), f"OpenBLAS did not load the {kernel} kernel: {probe.stderr}"
     proc = subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *SENSITIVE],
                           cwd=ROOT, env=env, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, (proc.stdout + proc.stderr)[-6000:]
