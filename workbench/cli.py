@@ -48,13 +48,19 @@ def _cmd_model_show(args) -> int:
                                  f"model {model.name!r}")
         model = model.quasi_static(elastic)
     from workbench.lti import stability_derivatives
+    from workbench.lti.structural import derivative_rows
 
     table = stability_derivatives(model, grouped=True)
+    # rows the derivative table leaves out (attitude kinematics, states not named like the
+    # LCTR2's): shown as the matrices A and B rather than dropped
+    covered = derivative_rows(model)
+    missing_rows = [s for s in model.states if s not in covered]
     modes = model.modes() if args.modes else None
     if args.format == "json":
         out = {"name": model.name, "states": list(model.states), "inputs": list(model.inputs),
                "outputs": list(model.outputs), "derivatives": table,
-               "metadata": {k: v for k, v in model.metadata.items()}}
+               "rows_not_in_derivatives": missing_rows, "A": model.A.tolist(), "B": model.B.tolist(),
+               "units": dict(model.units), "metadata": {k: v for k, v in model.metadata.items()}}
         if modes is not None:
             out["modes"] = modes.to_dict(orient="records")
         print(json.dumps(out, indent=2))
@@ -73,7 +79,19 @@ def _cmd_model_show(args) -> int:
         tab.add_column(c, justify="right")
     for row, entries in table.items():
         tab.add_row(row, *("" if c not in entries else f"{entries[c]:.4g}" if entries[c] else "0" for c in cols))
-    console.print(tab)
+    if table:
+        console.print(tab)
+    if missing_rows:
+        if table:
+            console.print(f"rows not in the derivative table: {', '.join(missing_rows)}; the full matrices:")
+        for label, M, columns in (("A", model.A, model.states), ("B", model.B, model.inputs)):
+            mat = Table(title=f"{model.name}: {label}")
+            mat.add_column("d/dt")
+            for c in columns:
+                mat.add_column(c, justify="right")
+            for s, row in zip(model.states, M):
+                mat.add_row(s, *(f"{v:.4g}" if v else "0" for v in row))
+            console.print(mat)
     console.print(f"outputs: {', '.join(model.outputs)}")
     if modes is not None:
         mt = Table(title="modes")
@@ -82,6 +100,16 @@ def _cmd_model_show(args) -> int:
         for _, r in modes.iterrows():
             mt.add_row(f"{r.frequency:.4g}", f"{r.damping:.4g}", f"{r.real:.4g}", f"{r.imag:.4g}", r.dominant)
         console.print(mt)
+    return 0
+
+
+def _cmd_model_import(args) -> int:
+    from workbench.lti import load_model
+    from workbench.lti.model_files import write_model
+
+    model = load_model(args.file)
+    path = write_model(model, args.out)
+    print(f"{model} -> {path}")
     return 0
 
 
@@ -161,10 +189,25 @@ def _cmd_evaluate(args) -> int:
 
 
 def _cmd_loops(args) -> int:
-    from workbench.control.loops_export import export_loops
+    from workbench.design import export_loops
 
     paths = export_loops(args.design, args.out, gains=args.gains)
     for path in paths:
+        print(path)
+    return 0
+
+
+def _cmd_export_controller(args) -> int:
+    from workbench.control.control_law import export_controller
+    from workbench.design import load_design
+
+    if args.sample_rate is not None and not args.sample_rate > 0:
+        raise WorkbenchError(f"--sample-rate must be a positive number of Hz, got {args.sample_rate:g}",
+                             "command line")
+    design = load_design(args.design)
+    free = design.initial_gains if args.gains is None else design.gains_from_file(args.gains)
+    for path in export_controller(design.architecture, free, args.out, sample_rate=args.sample_rate,
+                                  fmt=args.format):
         print(path)
     return 0
 
@@ -210,6 +253,50 @@ def _cmd_sweep(args) -> int:
         out, table = run_sweep(args.design, args.param, out_dir=args.out, executor=executor, quiet=quiet)
     if not args.quiet:
         print(f"wrote {out / 'sweep.csv'} ({len(table)} points, {int(table['success'].sum())} successful)")
+    return 0
+
+
+def _cmd_specs(args) -> int:
+    from rich.console import Console
+    from rich.table import Table
+
+    from workbench.design.schema import format_value, spec_library, spec_reference
+
+    console = Console(width=160)
+    if args.set is not None:
+        from workbench.design.spec_sets import describe_set_file
+
+        print(describe_set_file(args.set, args.axes.split(",") if args.axes else None))
+        return 0
+    if args.name is None:
+        rows = spec_library()
+        if args.format == "json":
+            _print_json(rows)
+            return 0
+        tab = Table(title="Spec library (design specs NAME: parameters and Level boundaries)")
+        for col in ("spec", "family", "default type", "description"):
+            tab.add_column(col)
+        for r in rows:
+            tab.add_row(r["name"], r["family"], r["default_type"], r["description"])
+        console.print(tab)
+        return 0
+    ref = spec_reference(args.name)
+    if args.format == "json":
+        _print_json(ref)
+        return 0
+    console.print(f"{ref['name']} ({ref['family']}, default type {ref['default_type']}): {ref['description']}")
+    tab = Table(title=f"{ref['name']}: parameters")
+    for col in ("parameter", "default", "units", "meaning", "provenance"):
+        tab.add_column(col)
+    for p in ref["parameters"]:
+        tab.add_row(p["name"], format_value(p["default"]), p["units"], p["meaning"], p["provenance"])
+    console.print(tab)
+    tab = Table(title=f"{ref['name']}: Level 1/2 and 2/3 boundaries (per axis where it differs)")
+    for col in ("axis", "parameter", "level", "value", "units", "provenance"):
+        tab.add_column(col)
+    for b in ref["boundaries"]:
+        tab.add_row(b["axis"], b["parameter"], b["level"], format_value(b["value"]), b["units"], b["provenance"])
+    console.print(tab)
     return 0
 
 
@@ -277,27 +364,36 @@ def build_parser() -> argparse.ArgumentParser:
         prog="design",
         description="Flight-control design workbench for flexible rotorcraft: models, loops, "
                     "handling-qualities specifications, gain optimisation, reports.")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", help="what to do")
     sub.required = True
 
-    model = sub.add_parser("model", help="list and inspect linear models")
-    model_sub = model.add_subparsers(dest="model_command", metavar="ACTION")
+    model = sub.add_parser("model", help="list, inspect and convert linear models")
+    model_sub = model.add_subparsers(dest="model_command", metavar="ACTION", help="what to do with models")
     model_sub.required = True
     p = model_sub.add_parser("list", help="list the published linear models")
-    p.add_argument("--format", choices=("table", "json"), default="table")
+    p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
     p.set_defaults(func=_cmd_model_list)
-    p = model_sub.add_parser("show", help="print a model's stability and control derivatives")
-    p.add_argument("model", metavar="NAME_OR_PATH", help="published model name, or a .yaml/.npz file")
+    p = model_sub.add_parser("show", help="print a model's stability and control derivatives "
+                                          "(and A, B for rows they do not cover)")
+    p.add_argument("model", metavar="NAME_OR_PATH",
+                   help="published model name, or a .yaml/.yml/.mat/.npz model file")
     p.add_argument("--static-elastic", action="store_true",
                    help="quasi-static reduction of the elastic states first (Eqns 5.23-5.24)")
     p.add_argument("--eliminate", metavar="STATES", default=None,
                    help="comma-separated states to eliminate quasi-statically (implies --static-elastic)")
     p.add_argument("--modes", action="store_true", help="also print frequency, damping and dominant states")
-    p.add_argument("--format", choices=("table", "json"), default="table")
+    p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
     p.set_defaults(func=_cmd_model_show)
+    p = model_sub.add_parser("import", help="convert a model file (state-space YAML, .mat, .npz) or a "
+                                            "published model into a .npz, .yaml or .mat model file")
+    p.add_argument("file", metavar="FILE",
+                   help="model to read: a .yaml/.yml/.mat/.npz file or a published model name")
+    p.add_argument("--out", metavar="MODEL.npz|MODEL.yaml|MODEL.mat", required=True,
+                   help="file to write; its suffix picks the format")
+    p.set_defaults(func=_cmd_model_import)
 
     p = sub.add_parser("run", help="optimise a design's gains; write result.json and report.html")
-    p.add_argument("design", metavar="DESIGN.yaml")
+    p.add_argument("design", metavar="DESIGN.yaml", help="the design file (docs/design_file.md)")
     p.add_argument("--out", metavar="DIR", default=None, help="output folder (default reports/<design name>/)")
     p.add_argument("--quiet", action="store_true", help="no progress display or summary")
     p.add_argument("--max-iter", type=int, default=None, metavar="N", help="iteration limit per stage")
@@ -306,25 +402,41 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_run)
 
     p = sub.add_parser("evaluate", help="the spec table of a design at given gains, without optimising")
-    p.add_argument("design", metavar="DESIGN.yaml")
-    p.add_argument("--gains", metavar="result.json", default=None)
-    p.add_argument("--format", choices=("table", "json"), default="table")
+    p.add_argument("design", metavar="DESIGN.yaml", help="the design file (docs/design_file.md)")
+    p.add_argument("--gains", metavar="result.json", default=None,
+                   help="evaluate at the gains of this result file (default: the design's initial gains)")
+    p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
     p.set_defaults(func=_cmd_evaluate)
 
     p = sub.add_parser("loops", help="export every analysed loop of a design as LinearModel .npz files")
-    p.add_argument("design", metavar="DESIGN.yaml")
-    p.add_argument("--gains", metavar="result.json", default=None)
-    p.add_argument("--out", metavar="DIR", required=True)
+    p.add_argument("design", metavar="DESIGN.yaml", help="the design file (docs/design_file.md)")
+    p.add_argument("--gains", metavar="result.json", default=None,
+                   help="close the loops with the gains of this result file (default: the design's initial gains)")
+    p.add_argument("--out", metavar="DIR", required=True, help="folder the .npz files are written to")
     p.set_defaults(func=_cmd_loops)
 
+    p = sub.add_parser("export-controller", help="write the designed control law (per axis and in full) as "
+                                                 "state-space models, continuous and Tustin-discretised")
+    p.add_argument("design", metavar="DESIGN.yaml", help="the design file (docs/design_file.md)")
+    p.add_argument("--gains", metavar="result.json", default=None,
+                   help="the gains of this result file (default: the design's initial gains)")
+    p.add_argument("--out", metavar="DIR", required=True,
+                   help="folder for controller.json, control_law[_<axis>][_discrete].<fmt>, nacelle<i>.<fmt>")
+    p.add_argument("--sample-rate", type=float, default=None, metavar="HZ",
+                   help="also write the discrete laws (Tustin, each notch prewarped at its frequency)")
+    p.add_argument("--format", choices=("npz", "mat"), default="npz", help="model file format")
+    p.set_defaults(func=_cmd_export_controller)
+
     p = sub.add_parser("report", help="render the HTML report of one or more result folders")
-    p.add_argument("results", nargs="+", metavar="RESULT_DIR")
-    p.add_argument("--out", metavar="FILE", default=None)
+    p.add_argument("results", nargs="+", metavar="RESULT_DIR",
+                   help="folder(s) holding a result.json; several are compared in one report")
+    p.add_argument("--out", metavar="FILE", default=None,
+                   help="the HTML file (default: RESULT_DIR/report.html, or comparison.html for several)")
     p.set_defaults(func=_cmd_report)
 
     p = sub.add_parser("dmo", help="design margin optimisation (Sec. 6.2.3): tighten the dmo: specs step "
                                    "by step to the Pareto-optimal design")
-    p.add_argument("design", metavar="DESIGN.yaml")
+    p.add_argument("design", metavar="DESIGN.yaml", help="the design file, with a dmo: section")
     p.add_argument("--steps", type=int, default=None, metavar="N", help="most DMO steps (default dmo.steps or 30)")
     p.add_argument("--step", type=float, default=None, metavar="PERCENT",
                    help="boundary move per step, %% of the Level 2 width (default dmo.step_percent)")
@@ -340,7 +452,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_dmo)
 
     p = sub.add_parser("sweep", help="optimise independent variants of a design (parameter grid)")
-    p.add_argument("design", metavar="DESIGN.yaml")
+    p.add_argument("design", metavar="DESIGN.yaml", help="the base design file")
     p.add_argument("--param", action="append", required=True, metavar="PATH=v1,v2,...",
                    help="design-file field and its values (repeat for a grid)")
     p.add_argument("--out", metavar="DIR", default=None, help="output folder (default reports/<name>_sweep/)")
@@ -350,33 +462,48 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_sweep)
 
     p = sub.add_parser("trim", help="trim the nonlinear aircraft model")
-    p.add_argument("model", metavar="MODEL.yaml")
+    p.add_argument("model", metavar="MODEL.yaml", help="the aircraft model file")
     _condition_args(p)
-    p.add_argument("--format", choices=("table", "json"), default="table")
+    p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
     p.set_defaults(func=_cmd_trim)
 
     p = sub.add_parser("linearize", help="trim and linearize the aircraft model into a LinearModel .npz")
-    p.add_argument("model", metavar="MODEL.yaml")
+    p.add_argument("model", metavar="MODEL.yaml", help="the aircraft model file")
     _condition_args(p)
-    p.add_argument("--out", metavar="FILE.npz", required=True)
+    p.add_argument("--out", metavar="FILE.npz", required=True, help="the LinearModel file to write")
     p.add_argument("--reduce", nargs="*", default=None, metavar="GROUP",
                    help="state groups to reduce quasi-statically")
     p.set_defaults(func=_cmd_linearize)
 
     p = sub.add_parser("modes", help="in-vacuo beam modes and coupled structural modes of an aircraft")
-    p.add_argument("model", metavar="MODEL.yaml")
-    p.add_argument("--speed", type=float, default=0.0, metavar="KT")
-    p.add_argument("--format", choices=("table", "json"), default="table")
+    p.add_argument("model", metavar="MODEL.yaml", help="the aircraft model file")
+    p.add_argument("--speed", type=float, default=0.0, metavar="KT",
+                   help="airspeed of the trim the coupled modes are taken at, kt (default 0: hover)")
+    p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
     p.set_defaults(func=_cmd_modes)
 
     p = sub.add_parser("rotor", help="trim an isolated rotor")
-    p.add_argument("rotor", metavar="ROTOR.yaml")
+    p.add_argument("rotor", metavar="ROTOR.yaml", help="the rotor data file")
     group = p.add_mutually_exclusive_group()
-    group.add_argument("--thrust", type=float, default=None, metavar="LB")
-    group.add_argument("--collective", type=float, default=None, metavar="DEG")
+    group.add_argument("--thrust", type=float, default=None, metavar="LB",
+                       help="trim the collective to this thrust, lb")
+    group.add_argument("--collective", type=float, default=None, metavar="DEG",
+                       help="fix the collective pitch, deg (default 8 when no --thrust)")
     p.add_argument("--mu", type=float, default=0.0, help="advance ratio")
-    p.add_argument("--format", choices=("table", "json"), default="table")
+    p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
     p.set_defaults(func=_cmd_rotor)
+
+    p = sub.add_parser("specs", help="list the spec library, or one spec's parameters, defaults and "
+                                     "Level boundaries with their provenance")
+    p.add_argument("name", nargs="?", default=None, metavar="NAME",
+                   help="a spec's CONDUIT name (e.g. StbMgG1); omit to list every spec")
+    p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
+    p.add_argument("--set", default=None, metavar="FILE",
+                   help="instead: check a spec-set file (or a design file's specs: section) and list "
+                        "its specs, one line each")
+    p.add_argument("--axes", default=None, metavar="A,B",
+                   help="with --set: the design axes (comma-separated) the set is filtered to")
+    p.set_defaults(func=_cmd_specs)
     return parser
 
 

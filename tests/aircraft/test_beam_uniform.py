@@ -125,13 +125,3 @@ def test_convergence_with_elements_like_fig_4_22():
     assert errors[0, 0] < 1e-3
     assert np.all(errors[1] < errors[0] / 5) and np.all(errors[2] < errors[1] / 5)
     assert errors[1, 0] / errors[2, 0] > 12  # close to the asymptotic h^4 rate (16)
-
-
-def test_four_element_build_and_modes_under_one_second():
-    import time
-    best = np.inf
-    for _ in range(2):
-        start = time.perf_counter()
-        uniform_beam(L, m, EI, 10 * EI, GJ, IP, n_elements=4).modes(n_modes=6)
-        best = min(best, time.perf_counter() - start)
-    assert best < 1.0

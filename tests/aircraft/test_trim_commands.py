@@ -5,7 +5,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from workbench.aircraft.commands import plant_from_design_section, trim_command
+from workbench.aircraft.commands import trim_command
+from workbench.design.plant_source import plant_from_section
 from workbench.errors import ConfigError
 
 MODEL = Path(__file__).parents[2] / "models" / "examples" / "rigid_aero.yaml"
@@ -23,18 +24,18 @@ def test_trim_command_converts_knots():
 def test_plant_section_is_cached_by_content(tmp_path):
     shutil.copy(MODEL, tmp_path / "a.yaml")
     section = {"aircraft": "a.yaml", "condition": {"speed_kt": 60}}
-    first = plant_from_design_section(section, tmp_path)
+    first = plant_from_section(section, tmp_path)
     cached = list((tmp_path / "reports" / ".cache").glob("*.npz"))
     assert len(cached) == 1
-    second = plant_from_design_section(section, tmp_path)
+    second = plant_from_section(section, tmp_path)
     assert np.array_equal(first.A, second.A) and first.states == second.states
     # a changed file is a new cache entry
     (tmp_path / "a.yaml").write_text((tmp_path / "a.yaml").read_text().replace("2000.0", "2100.0", 1))
-    third = plant_from_design_section(section, tmp_path)
+    third = plant_from_section(section, tmp_path)
     assert len(list((tmp_path / "reports" / ".cache").glob("*.npz"))) == 2
     assert not np.allclose(third.A, first.A)
     with pytest.raises(ConfigError, match="not found"):
-        plant_from_design_section({"aircraft": "missing.yaml"}, tmp_path)
+        plant_from_section({"aircraft": "missing.yaml"}, tmp_path)
 
 
 def test_plant_cache_sees_an_edited_included_file(tmp_path):
@@ -48,17 +49,17 @@ def test_plant_cache_sees_an_edited_included_file(tmp_path):
     rotor = tmp_path / "rotors" / "tiltrotor_3blade.yaml"
     shutil.copy(models / "rotors" / "tiltrotor_3blade.yaml", rotor)
     section = {"aircraft": "examples/tr.yaml"}
-    first = plant_from_design_section(section, tmp_path)
+    first = plant_from_section(section, tmp_path)
     manifests = list((tmp_path / "reports" / ".cache").glob("*.inputs.json"))
     assert len(manifests) == 1 and str(rotor.resolve()) in manifests[0].read_text()
-    assert np.array_equal(plant_from_design_section(section, tmp_path).A, first.A)
+    assert np.array_equal(plant_from_section(section, tmp_path).A, first.A)
     rotor.write_text(rotor.read_text().replace("lift_slope: 5.73", "lift_slope: 6.2"))
-    edited = plant_from_design_section(section, tmp_path)
+    edited = plant_from_section(section, tmp_path)
     assert not np.allclose(edited.A, first.A)
     # the rebuilt entry replaced the stale one under the same name (same top-level file)
     assert len(list((tmp_path / "reports" / ".cache").glob("*.npz"))) == 1
     manifests[0].write_text("{not json")
-    assert np.array_equal(plant_from_design_section(section, tmp_path).A, edited.A)
+    assert np.array_equal(plant_from_section(section, tmp_path).A, edited.A)
 
 
 TILTROTOR = Path(__file__).parents[2] / "models" / "examples" / "tiltrotor_point_force.yaml"

@@ -22,8 +22,8 @@ import control as ct
 import numpy as np
 
 from workbench.control.analysis import PATH_KINDS
-from workbench.control.architecture import Architecture
-from workbench.control.loops_export import load_design_plant_and_architecture
+from workbench.design import architecture_from_sections
+from workbench.design import load_design
 from workbench.lti import LinearModel
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -100,7 +100,7 @@ def random_design(plant: LinearModel, n_axes: int = 4) -> Architecture:
     arch = {"turbulence": {"provenance": "assumed: benchmark", "strain": ["strain"],
                            "filters": {f"a{a}": {"gain": 0.1, "break_frequency": 1.0} for a in range(n_axes)}},
             "axes": axes}
-    return Architecture(plant, arch, gains, name="random_4axis", source="<benchmark>")
+    return architecture_from_sections(plant, arch, gains, name="random_4axis", source="<benchmark>")
 
 
 def all_paths(arch: Architecture):
@@ -181,7 +181,8 @@ def bench(label, arch):
 
 
 def main():
-    _, latdir = load_design_plant_and_architecture(ROOT / "designs" / "lctr_hover_latdir.yaml")
+    _d = load_design(ROOT / "designs" / "lctr_hover_latdir.yaml")
+    _, latdir = _d.plant, _d.architecture
     bench("lctr_hover_latdir", latdir)
     plant = random_flexible_plant()
     assert plant.n_states == 100

@@ -52,15 +52,15 @@ def timed_plant() -> tuple[object, dict]:
 
 def timed_design(times: dict) -> tuple[object, object]:
     """The design on the (now cached) plant and one cold and one warm full evaluation."""
-    from workbench.aircraft.commands import plant_from_design_section
-    from workbench.optimize.design import Design
+    from workbench.design.plant_source import plant_from_section
+    from workbench.design import load_design
 
     # the design's own plant path, so that the design below reads this run's plant from the cache
     t0 = time.perf_counter()
-    plant_from_design_section({"aircraft": "models/lctr2.yaml", "condition": {"speed_kt": 0}}, ROOT)
+    plant_from_section({"aircraft": "models/lctr2.yaml", "condition": {"speed_kt": 0}}, ROOT)
     times["plant_cache"] = time.perf_counter() - t0
     t0 = time.perf_counter()
-    design = Design(DESIGN)
+    design = load_design(DESIGN)
     times["design"] = time.perf_counter() - t0
     t0 = time.perf_counter()
     evaluation = design.evaluate()

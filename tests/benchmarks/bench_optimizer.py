@@ -76,13 +76,13 @@ def slsqp_stages(design, x0, max_iterations=100):
 
 
 def run(design_path):
-    from workbench.optimize.design import Design
+    from workbench.design import load_design
     from workbench.optimize.run import optimize_design
 
     print(f"\n=== {design_path}")
     rows = []
     for label, fd in (("exact gradients", False), ("finite differences", True)):
-        design = Design(design_path)
+        design = load_design(design_path)
         t0 = time.perf_counter()
         res = optimize_design(design, finite_difference=fd)
         wall = time.perf_counter() - t0
@@ -90,7 +90,7 @@ def run(design_path):
         detail = "; ".join(f"{s.stage} {s.iterations} it, worst {s.merit_history[-1]:+.4f}" for s in res.stages)
         print(f"{label:20s} {wall:7.2f} s  {sum(s.evaluations for s in res.stages):4d} evaluations  "
               f"success={res.success}  [{detail}]")
-    design = Design(design_path)
+    design = load_design(design_path)
     t0 = time.perf_counter()
     x, hist, n_eval = slsqp_stages(design, design.initial_gains)
     wall_slsqp = time.perf_counter() - t0

@@ -48,11 +48,11 @@ sys.path.insert(0, str(ROOT / "tests" / "specs"))
 def flexible_latdir_architecture(n_extra_modes=47):
     from toy_analysis import latdir_toy
     from workbench.config import load_yaml
-    from workbench.control.architecture import Architecture
+    from workbench.design import architecture_from_sections
 
     plant = latdir_toy(flexible_modes=n_extra_modes, seed=3, first_mode=5.3).plant
     doc = load_yaml(ROOT / "designs" / "lctr_hover_latdir.yaml")
-    return Architecture(plant, doc["architecture"], doc["gains"], name="latdir_flex100"), plant.n_states
+    return architecture_from_sections(plant, doc["architecture"], doc["gains"], name="latdir_flex100"), plant.n_states
 
 
 def timed_fresh(arch, specs, gradient, repeat, offset):
@@ -70,7 +70,7 @@ def timed_fresh(arch, specs, gradient, repeat, offset):
 
 
 def measure(label, arch, repeat, fd=True):
-    from workbench.specs.spec_set import load_spec_set
+    from workbench.design.spec_sets import load_spec_set
 
     specs = load_spec_set(ROOT / "specs" / "acah_hover.yaml", axes=arch.axes())
     analysis = arch.evaluate()
@@ -103,9 +103,9 @@ def measure(label, arch, repeat, fd=True):
 
 
 def cases(repeat, fd):
-    from workbench.control.architecture import Architecture
+    from workbench.design import architecture_from_sections
 
-    latdir = Architecture.from_design(ROOT / "designs" / "lctr_hover_latdir.yaml")
+    latdir = load_design(ROOT / "designs" / "lctr_hover_latdir.yaml").architecture
     yield measure("LCTR2 hover lat/dir design (designs/lctr_hover_latdir.yaml)", latdir, repeat, fd)
     flex, n = flexible_latdir_architecture()
     yield measure(f"same architecture, {n}-state flexible plant", flex, repeat, fd)

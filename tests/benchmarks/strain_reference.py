@@ -115,23 +115,23 @@ def strain_reference(path, quiet: bool = True) -> dict:
         ``failing`` (hard/soft specs of the copy not Level 1 at the end; should be empty),
         ``seconds``.
     """
-    from workbench.optimize.design import Design
+    from workbench.design import load_design
     from workbench.optimize.run import optimize_design
 
     path = Path(path).resolve()
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        base = Design(path)
+        base = load_design(path)
         overrides = {STRAIN_SPEC: {"type": "summed"}}
         for sid, stype in zip(base.spec_ids, base.spec_types):
             if stype == "summed":
                 overrides[sid] = {"type": "check"}
-        probe = Design(no_structural_copy(path, overrides, folder))
+        probe = load_design(no_structural_copy(path, overrides, folder))
         frozen = unattainable_soft_specs(probe)
         for sid in frozen:
             overrides[sid] = {"type": "check"}
-        design = Design(no_structural_copy(path, overrides, folder))
+        design = load_design(no_structural_copy(path, overrides, folder))
         result = optimize_design(design, quiet=quiet)
         x = np.asarray(result.x)
         final = design.evaluate(x)

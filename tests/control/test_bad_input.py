@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from workbench.control.loops_export import export_loops, load_design_plant_and_architecture
+from workbench.design import export_loops, load_design
 from workbench.errors import ArchitectureError, ConfigError, WorkbenchError
 
 HEAVE = (Path(__file__).resolve().parents[2] / "designs" / "lctr_hover_heave.yaml").read_text()
@@ -31,21 +31,21 @@ def _check(exc_info, path, line, words):
 def test_unknown_plant_signal(tmp_path):
     path, line = _write(tmp_path, "- {signal: hdot, reference: 0", "- {signal: hdotx, reference: 0")
     with pytest.raises(ArchitectureError) as e:
-        load_design_plant_and_architecture(path)
+        load_design(path)
     _check(e, path, line, ["unknown signal 'hdotx'", "hdot"])
 
 
 def test_unknown_actuator_input(tmp_path):
     path, line = _write(tmp_path, "      actuator: dcol", "      actuator: dcolx")
     with pytest.raises(ArchitectureError) as e:
-        load_design_plant_and_architecture(path)
+        load_design(path)
     _check(e, path, line, ["'dcolx'", "input"])
 
 
 def test_gain_used_but_not_defined(tmp_path):
     path, line = _write(tmp_path, "proportional: K_str_heave", "proportional: K_str_heav")
     with pytest.raises(ArchitectureError) as e:
-        load_design_plant_and_architecture(path)
+        load_design(path)
     _check(e, path, line, ["'K_str_heav' is used but not defined"])
 
 
@@ -53,7 +53,7 @@ def test_tie_to_unknown_gain(tmp_path):
     path, line = _write(tmp_path, "  K_str_heave: {initial: -0.01,",
                         "  K_i_heave: {tie: K_hdt, ratio: 0.3}\n  K_str_heave: {initial: -0.01,")
     with pytest.raises(ArchitectureError) as e:
-        load_design_plant_and_architecture(path)
+        load_design(path)
     _check(e, path, line, ["tied to unknown gain 'K_hdt'"])
 
 
@@ -63,19 +63,19 @@ def test_algebraic_loop(tmp_path):
     text = path.read_text()
     line = 1 + text[:text.index("- {signal: a_z_modal_sym")].count("\n")
     with pytest.raises(ArchitectureError) as e:
-        load_design_plant_and_architecture(path)
+        load_design(path)
     _check(e, path, line, ["algebraic loop", "algebraic_loops: solve"])
 
 
 def test_unknown_field_and_bad_bounds(tmp_path):
     path, line = _write(tmp_path, "      crossover: 1.5", "      crossovr: 1.5")
     with pytest.raises(ConfigError) as e:
-        load_design_plant_and_architecture(path)
+        load_design(path)
     _check(e, path, line, ["unknown field 'crossovr'"])
     path, line = _write(tmp_path, "K_hdot: {initial: 0.5, bounds: [0.0, 2.0]",
                         "K_hdot: {initial: 2.5, bounds: [0.0, 2.0]")
     with pytest.raises(ConfigError) as e:
-        load_design_plant_and_architecture(path)
+        load_design(path)
     assert "outside the bounds" in str(e.value) and f"{path}:{line}" in str(e.value)
 
 

@@ -3,7 +3,7 @@ import json
 
 import numpy as np
 
-from workbench.control.loops_export import export_loops
+from workbench.design import export_loops
 from workbench.lti import LinearModel
 
 W = np.logspace(-2, 2, 50)

@@ -7,7 +7,7 @@ import pytest
 from scipy.optimize import brentq
 
 from workbench.config import loads_yaml
-from workbench.control.architecture import Architecture
+from workbench.design import architecture_from_sections
 from workbench.control.blocks import pi_closed_loop_mode
 from workbench.lti import LinearModel
 
@@ -35,7 +35,7 @@ def _our_margins(analysis, axis, w_lo=0.05, w_hi=200.0):
 def test_broken_loop_margins_equal_python_control(design, axis, request, tmp_path):
     plant, arch = request.getfixturevalue(design)
     an = arch.evaluate()
-    from workbench.control.loops_export import export_loops
+    from workbench.design import export_loops
     files = export_loops(arch.source, tmp_path)
     model = LinearModel.load(tmp_path / f"broken_{axis}.npz")
     assert tmp_path / f"broken_{axis}.npz" in files
@@ -80,7 +80,7 @@ gains:
 def test_appendix_c3_pi_on_isolated_mode(P, ratio):
     omega, zeta, n = 9.73, 0.08, 0.45                   # the heave beam mode of Eqns C.2-C.3
     doc = loads_yaml(_APPC.format(P=P, ratio=ratio), source="appc.yaml")
-    arch = Architecture(_isolated_mode(omega, zeta, n), doc["architecture"], doc["gains"], source="appc.yaml")
+    arch = architecture_from_sections(_isolated_mode(omega, zeta, n), doc["architecture"], doc["gains"], source="appc.yaml")
     lam = np.linalg.eigvals(arch.closed_loop_matrix()[0])
     osc = lam[lam.imag > 1e-9]
     assert len(osc) == 1

@@ -7,9 +7,9 @@ import control
 import numpy as np
 import pytest
 
-from workbench.aircraft.commands import plant_from_design_section
+from workbench.design.plant_source import plant_from_section
 from workbench.config import loads_yaml
-from workbench.control.loops_export import load_design_plant_and_architecture
+from workbench.design import load_design
 from workbench.errors import ConfigError
 from workbench.lti import LinearModel
 
@@ -49,9 +49,9 @@ def _section(text, source="design.yaml"):
 
 
 def test_plant_from_design_section_drops_the_heading(aircraft_dir):
-    bare = plant_from_design_section(_section(
+    bare = plant_from_section(_section(
         "plant: {aircraft: a.yaml, condition: {speed_kt: 60}}"), aircraft_dir)
-    plant = plant_from_design_section(_section(
+    plant = plant_from_section(_section(
         "plant: {aircraft: a.yaml, condition: {speed_kt: 60}, drop_states: [psi]}"), aircraft_dir)
     assert "psi" in bare.states and "psi" in bare.outputs
     assert plant.states == tuple(s for s in bare.states if s != "psi")
@@ -73,17 +73,17 @@ def test_plant_from_design_section_drops_the_heading(aircraft_dir):
 def test_drop_states_errors_are_located_at_the_field(aircraft_dir):
     with pytest.raises(ConfigError, match=r"design.yaml:3: field plant.drop_states: drop_states: "
                                           r"state 'theta' is not ignorable"):
-        plant_from_design_section(_section(
+        plant_from_section(_section(
             "plant:\n  aircraft: a.yaml\n  drop_states: [theta]\n"), aircraft_dir)
     with pytest.raises(ConfigError, match=r"field plant.drop_states: drop_states: no state named "
                                           r"'heading'"):
-        plant_from_design_section(_section(
+        plant_from_section(_section(
             "plant: {aircraft: a.yaml, drop_states: [heading]}"), aircraft_dir)
     with pytest.raises(ConfigError, match="drop_states is a list of state names"):
-        plant_from_design_section(_section(
+        plant_from_section(_section(
             "plant: {aircraft: a.yaml, drop_states: psi}"), aircraft_dir)
     with pytest.raises(ConfigError, match="unknown field 'drop_state'"):
-        plant_from_design_section(_section(
+        plant_from_section(_section(
             "plant: {aircraft: a.yaml, drop_state: [psi]}"), aircraft_dir)
 
 
@@ -96,20 +96,22 @@ def test_design_file_drops_states_of_stored_and_aircraft_plants(aircraft_dir):
     stored.save(aircraft_dir / "roll.npz")
     design = aircraft_dir / "stored.yaml"
     design.write_text("name: stored\nplant:\n  model: roll.npz\n  drop_states: [psi]\n" + ARCHITECTURE)
-    plant, arch = load_design_plant_and_architecture(design)
+    _d = load_design(design)
+    plant, arch = _d.plant, _d.architecture
     assert plant.states == ("p", "phi") and plant.outputs == ("p", "phi")
     np.testing.assert_array_equal(plant.A, [[-2.0, 0.0], [1.0, 0.0]])
     assert "psi" not in arch.plant.states
     design.write_text("name: stored\nplant:\n  model: roll.npz\n  drop_states: [p]\n" + ARCHITECTURE)
     with pytest.raises(ConfigError, match=r"stored.yaml:4: field plant.drop_states: .*'p' is not "
                                           r"ignorable \(the derivative of 'phi'"):
-        load_design_plant_and_architecture(design)
+        load_design(design)
 
     flying = aircraft_dir / "flying.yaml"
     flying.write_text("name: flying\nplant:\n  aircraft: a.yaml\n  condition: {speed_kt: 60}\n"
                       "  drop_states: [psi]\n" + ARCHITECTURE)
-    plant, _ = load_design_plant_and_architecture(flying)
-    direct = plant_from_design_section(_section(
+    _d = load_design(flying)
+    plant, _ = _d.plant, _d.architecture
+    direct = plant_from_section(_section(
         "plant: {aircraft: a.yaml, condition: {speed_kt: 60}, drop_states: [psi]}"), aircraft_dir)
     assert "psi" not in plant.states and plant.states == direct.states
     np.testing.assert_array_equal(plant.A, direct.A)
@@ -123,4 +125,4 @@ def test_a_stored_plant_refuses_trim_fields(aircraft_dir):
                       "  condition: {speed_kt: 40}\n" + ARCHITECTURE)
     with pytest.raises(ConfigError, match=r"stored_condition.yaml:4: field plant.condition: "
                                           r"plant.condition applies to an aircraft plant"):
-        load_design_plant_and_architecture(design)
+        load_design(design)

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from workbench.optimize.design import Design
+from workbench.design import load_design
 from workbench.optimize.run import evaluate_design, optimize_design, run_design
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -46,7 +46,7 @@ def test_worst_value_never_increases_and_hard_specs_stay_level1(heave_run):
             held = [c for c in stages[name]["constraint_history"] if c is not None]
             assert held and max(held) <= 0.0, name
     # and the reported final values agree with a fresh evaluation at the final gains
-    design = Design(HEAVE)
+    design = load_design(HEAVE)
     ev = design.evaluate(np.array([doc["gains"][n] for n in design.gain_names]))
     np.testing.assert_allclose([r["normalized"] for r in doc["specs"]], ev.values, rtol=1e-9, atol=1e-12)
     hard = [r for r in doc["specs"] if r["type"] == "hard"]
@@ -54,14 +54,14 @@ def test_worst_value_never_increases_and_hard_specs_stay_level1(heave_run):
 
 
 def test_same_run_twice_gives_the_same_gains():
-    design_a, design_b = Design(HEAVE), Design(HEAVE)
+    design_a, design_b = load_design(HEAVE), load_design(HEAVE)
     a = optimize_design(design_a, max_iterations=6)
     b = optimize_design(design_b, max_iterations=6)
     np.testing.assert_allclose(a.x, b.x, rtol=0, atol=1e-10)
 
 
 def test_unstable_start_reaches_level1_on_every_hard_spec():
-    design = Design(HEAVE)
+    design = load_design(HEAVE)
     x0 = np.array([0.5, 0.05])          # a positive structural gain destabilises the beam mode
     gate = design.spec_index("EigLcG1.all")
     assert design.evaluate(x0).values[gate] > 1.0      # closed loop unstable: Level 3
@@ -74,7 +74,7 @@ def test_unstable_start_reaches_level1_on_every_hard_spec():
 
 def test_evaluate_matches_design_evaluation():
     doc = evaluate_design(HEAVE)
-    design = Design(HEAVE)
+    design = load_design(HEAVE)
     ev = design.evaluate()
     assert doc["initial_gains_source"] == "yaml" and doc["stages"] == []
     np.testing.assert_allclose([r["normalized"] for r in doc["specs"]], ev.values, rtol=1e-12)
@@ -93,7 +93,7 @@ def _broken_design(tmp_path, edit):
 
 @pytest.mark.parametrize("edit, needles", [
     (lambda t: t[:t.index("specs:")], ["broken.yaml", "missing required field 'specs'"]),
-    (lambda t: t.replace("architecture:", "architecturex:", 1), ["broken.yaml", "missing required field 'architecture'"]),
+    (lambda t: t.replace("architecture:", "architecturex:", 1), ["broken.yaml", "unknown field 'architecturex'"]),
     (lambda t: t.replace("bounds: [0.0, 2.0]", "bounds: [2.0, 0.0]"), ["broken.yaml:", "K_hdot"]),
     (lambda t: t.replace("initial: 0.5,", "initial: 5.0,"), ["broken.yaml:", "K_hdot", "bounds"]),
     (lambda t: t.replace("initial: 0.5,", "initial: .nan,"), ["broken.yaml:", "non-finite"]),
@@ -119,7 +119,7 @@ def test_gains_without_initial_values_start_from_the_loop_shaping_heuristic(tmp_
     text = re.sub(r"initial: [-0-9.eE]+, ", "", text)
     path = tmp_path / "no_initial.yaml"
     path.write_text(text)
-    design = Design(path)
+    design = load_design(path)
     assert set(design.architecture.gain_table.missing_initial) == {"K_hdot", "K_str_heave"}
     x0, source = initial_point(design)
     assert source == "heuristic"

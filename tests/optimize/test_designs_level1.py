@@ -9,9 +9,9 @@ three fail, and that with OlpOpG1.yaw check-only every other hard and soft spec 
 import numpy as np
 import pytest
 
-from workbench.optimize.design import Design
+from workbench.design import load_design
 from workbench.optimize.run import optimize_design, run_design
-from workbench.specs.spec_set import repo_root
+from workbench.design.spec_sets import repo_root
 
 DESIGNS = repo_root() / "designs"
 LATDIR_UNRESOLVED = {"OlpOpG1.yaw", "CrsMnG2.yaw", "DstBwG1.roll"}
@@ -19,7 +19,7 @@ LATDIR_UNRESOLVED = {"OlpOpG1.yaw", "CrsMnG2.yaw", "DstBwG1.roll"}
 
 def not_level_1(path, doc):
     """Hard/soft specs not Level 1 at the result's gains, re-evaluated by a fresh Design."""
-    design = Design(path)
+    design = load_design(path)
     x = np.array([doc["gains"][n] for n in design.gain_names])
     ev = design.evaluate(x)
     return {sid: float(v) for sid, st, v, r in zip(design.spec_ids, design.spec_types, ev.values, ev.results)
@@ -38,7 +38,7 @@ def test_latdir_design_hard_specs_level_1_and_only_the_documented_soft_failures(
     path = DESIGNS / "lctr_hover_latdir.yaml"
     _, doc = run_design(path, tmp_path, quiet=True)
     failing = not_level_1(path, doc)
-    design = Design(path)
+    design = load_design(path)
     hard = {s.id for s in design.specs if s.type == "hard"}
     assert not (set(failing) & hard)
     assert set(failing) <= LATDIR_UNRESOLVED and "OlpOpG1.yaw" in failing
@@ -46,7 +46,7 @@ def test_latdir_design_hard_specs_level_1_and_only_the_documented_soft_failures(
 
 @pytest.mark.slow
 def test_latdir_design_level_1_without_the_yaw_olop():
-    design = Design(DESIGNS / "lctr_hover_latdir.yaml", spec_overrides={"OlpOpG1.yaw": {"type": "check"}})
+    design = load_design(DESIGNS / "lctr_hover_latdir.yaml", spec_overrides={"OlpOpG1.yaw": {"type": "check"}})
     result = optimize_design(design)
     ev = design.evaluate(np.asarray(result.x))
     bad = {sid: v for sid, st, v in zip(design.spec_ids, design.spec_types, ev.values)

@@ -67,7 +67,7 @@ def _closed_loop_rms(design, x, output, w_range):
 
 
 def test_dmo_heave_guarantees(heave_dmo, heave_file):
-    from workbench.optimize.design import Design
+    from workbench.design import load_design
 
     table = pd.read_csv(heave_dmo / "dmo.csv")
     assert list(table["step"]) == list(range(len(table)))
@@ -82,11 +82,11 @@ def test_dmo_heave_guarantees(heave_dmo, heave_file):
     strain = feasible[f"raw:{STRAIN}"].to_numpy()
     assert np.all(np.diff(strain) <= 1e-12 * strain[0])
     # steps are step_percent apart and start at start_percent (or lower, if the baseline needed it)
-    design = Design(heave_file)
-    section = design.dmo_section
+    design = load_design(heave_file)
+    section = design.file.dmo
     margins = table[f"margin:{STRAIN}"].to_numpy()
-    np.testing.assert_allclose(np.diff(margins), section["step_percent"])
-    assert margins[0] <= section["start_percent"]
+    np.testing.assert_allclose(np.diff(margins), section.step_percent)
+    assert margins[0] <= section.start_percent
     # requirement in raw units, closed form from the file's boundaries
     p = design.specs[design.spec_index(STRAIN)].params
     np.testing.assert_allclose(table[f"required:{STRAIN}"],
@@ -113,10 +113,10 @@ def test_dmo_heave_guarantees(heave_dmo, heave_file):
 def test_dmo_columns_against_python_control(heave_dmo, heave_file):
     import control
 
-    from workbench.optimize.design import Design
+    from workbench.design import load_design
 
     table = pd.read_csv(heave_dmo / "dmo.csv")
-    design = Design(heave_file)
+    design = load_design(heave_file)
     row = table[table["pareto"]].iloc[0]
     x = np.array([row[f"gain:{n}"] for n in design.gain_names])
     assert row[f"raw:{STRAIN}"] == pytest.approx(

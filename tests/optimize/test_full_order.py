@@ -14,9 +14,8 @@ import control as ct
 import numpy as np
 import pytest
 
-from workbench.aircraft.commands import apply_drop_states
-from workbench.control.loops_export import export_loops
-from workbench.errors import ConfigError
+from workbench.design import export_loops
+from workbench.errors import ConfigError, WorkbenchError
 from workbench.lti.linear_model import LinearModel
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -35,7 +34,7 @@ def _heading_model():
 
 def test_dropping_the_heading_keeps_every_other_eigenvalue_and_transfer():
     model = _heading_model()
-    reduced = apply_drop_states(model, ["psi"])
+    reduced = model.drop_ignorable_states(["psi"])
     assert reduced.states == ("v", "r") and reduced.outputs == ("v", "two_r")
     full = np.sort_complex(np.linalg.eigvals(model.A))
     # the eigenvalues of the block triangular A are those of the [v, r] block plus A[psi, psi] = 0
@@ -48,16 +47,16 @@ def test_dropping_the_heading_keeps_every_other_eigenvalue_and_transfer():
 
 
 def test_a_state_others_depend_on_cannot_be_dropped():
-    with pytest.raises(ConfigError, match="not ignorable"):
-        apply_drop_states(_heading_model(), ["r"])
-    with pytest.raises(ConfigError, match="no state"):
-        apply_drop_states(_heading_model(), ["theta"])
+    with pytest.raises(WorkbenchError, match="not ignorable"):
+        _heading_model().drop_ignorable_states(["r"])
+    with pytest.raises(WorkbenchError, match="no state"):
+        _heading_model().drop_ignorable_states(["theta"])
 
 
 def test_nacelles_sharing_one_command_move_together(tmp_path):
     """Two hinges J th'' = tau, each closed by tau = P (cmd - th) - D th': with one shared command
     the transfer from it to each angle is P / (J s^2 + D s + P) (closed form)."""
-    from workbench.control.architecture import Architecture
+    from workbench.design import architecture_from_sections
 
     J, P, D = 2.0, 50.0, 12.0
     A = np.zeros((4, 4))
@@ -75,7 +74,7 @@ def test_nacelles_sharing_one_command_move_together(tmp_path):
                           "derivative": D, "command": "tilt"}],
             "axes": {"pitch": {"stick": "dlon", "actuator": "dlon", "response": "ang_r",
                                "feedback": [{"signal": "ang_r", "reference": "none", "proportional": "K"}]}}}
-    architecture = Architecture(plant, arch, {"K": {"initial": 0.0, "bounds": [-1.0, 1.0]}})
+    architecture = architecture_from_sections(plant, arch, {"K": {"initial": 0.0, "bounds": [-1.0, 1.0]}})
     closed = architecture.plant
     assert "tilt" in closed.inputs and "tau_r/angle_cmd" not in closed.inputs
     w = np.array([0.5, 3.0, 20.0])
@@ -88,15 +87,15 @@ def test_nacelles_sharing_one_command_move_together(tmp_path):
 # ----------------------------------------------------------------------------- slow
 @pytest.fixture(scope="module")
 def full_design():
-    from workbench.optimize.design import Design
-    return Design(FULL)
+    from workbench.design import load_design
+    return load_design(FULL)
 
 
 @pytest.mark.slow
 def test_design_evaluates_on_the_63_state_plant(full_design):
-    from workbench.aircraft.commands import plant_from_design_section
+    from workbench.design.plant_source import plant_from_section
 
-    bare = plant_from_design_section({"aircraft": "models/lctr2.yaml", "condition": {"speed_kt": 0}}, ROOT)
+    bare = plant_from_section({"aircraft": "models/lctr2.yaml", "condition": {"speed_kt": 0}}, ROOT)
     assert bare.n_states == 63                                  # Sec. 4.3.1, with nacelles
     assert {"hdot", "angle_dot_nacelle_right", "angle_dot_nacelle_left"} <= set(bare.outputs)
     # the design's plant: the same model without the ignorable heading
@@ -158,7 +157,7 @@ def test_stage_history_is_consistent(full_run):
     hard = [r for r in data["specs"] if r["type"] == "hard"]
     assert all(r["level"] == 1 for r in hard)
     # the reported final values are those of a fresh evaluation at the final gains
-    from workbench.optimize.design import Design
-    design = Design(FULL)
+    from workbench.design import load_design
+    design = load_design(FULL)
     ev = design.evaluate(np.array([data["gains"][n] for n in design.gain_names]))
     np.testing.assert_allclose([r["normalized"] for r in data["specs"]], ev.values, rtol=1e-7, atol=1e-9)

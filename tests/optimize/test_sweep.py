@@ -35,7 +35,7 @@ def test_grid_is_the_product_in_order():
 
 
 def test_point_design_sets_fields(tmp_path):
-    from workbench.optimize.design import Design
+    from workbench.design import load_design
     from workbench.optimize.sweep import point_design
 
     path = point_design(HEAVE, [("architecture.axes.heave.crossover", 2.5),
@@ -48,10 +48,10 @@ def test_point_design_sets_fields(tmp_path):
     assert doc["specs"]["override"]["DstBwG1.heave"] == {"level12": 1.2}
     assert doc["specs"]["override"]["RmsAcG1.strain_beam"]["level23"] == 5.0e-5
     # the point's file is a working design from its own folder
-    design = Design(path)
+    design = load_design(path)
     assert design.specs[design.spec_index("DstBwG1.heave")].params["level12"] == 1.2
     strain = design.specs[design.spec_index("RmsAcG1.strain_beam")].params
-    original = Design(HEAVE).specs[Design(HEAVE).spec_index("RmsAcG1.strain_beam")].params
+    original = load_design(HEAVE).specs[load_design(HEAVE).spec_index("RmsAcG1.strain_beam")].params
     assert strain["level23"] == 5.0e-5 and strain["level12"] == original["level12"]
 
 
@@ -99,15 +99,15 @@ def serial_sweep(tmp_path_factory, heave_file):
 def test_serial_sweep_outputs(serial_sweep, heave_file):
     import json
 
-    from workbench.optimize.design import Design
+    from workbench.design import load_design
     from workbench.optimize.run import initial_point, optimize_design
 
     table = pd.read_csv(serial_sweep / "sweep.csv")
     assert list(table["point"]) == [0, 1]
     assert list(table["param:architecture.axes.heave.crossover"]) == [1.5, 2.0]
     # point 0 is the design itself (crossover 1.5 in the file): same gains as optimising it directly
-    design = Design(heave_file)
-    assert design.document["architecture"]["axes"]["heave"]["crossover"] == 1.5
+    design = load_design(heave_file)
+    assert {a.name: a for a in design.file.architecture.axes}["heave"].crossover == 1.5
     direct = optimize_design(design, initial_point(design)[0])
     for k, name in enumerate(design.gain_names):
         assert table.loc[0, f"gain:{name}"] == pytest.approx(direct.x[k], rel=1e-9, abs=1e-12)
@@ -169,7 +169,7 @@ def test_point_design_of_an_aircraft_plant_finds_its_model(tmp_path):
     point's plant is the original's (same trim and linearization, compared exactly)."""
     import shutil
 
-    from workbench.control.loops_export import load_design_plant_and_architecture
+    from workbench.design import load_design
     from workbench.optimize.sweep import point_design
 
     repo = tmp_path / "repo"
@@ -186,8 +186,10 @@ def test_point_design_of_an_aircraft_plant_finds_its_model(tmp_path):
     path = point_design(design, [("gains.K_phi.initial", 0.7)], tmp_path / "points" / "p0")
     doc = yaml.safe_load(path.read_text())
     assert Path(doc["plant"]["aircraft"]) == (repo / "models" / "a.yaml").resolve()
-    plant, arch = load_design_plant_and_architecture(path)
-    original, _ = load_design_plant_and_architecture(design)
+    _d = load_design(path)
+    plant, arch = _d.plant, _d.architecture
+    _d = load_design(design)
+    original, _ = _d.plant, _d.architecture
     assert plant.states == original.states and "psi" not in plant.states
     np.testing.assert_array_equal(plant.A, original.A)
     np.testing.assert_array_equal(plant.B, original.B)

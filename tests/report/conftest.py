@@ -28,12 +28,12 @@ def _run(design: Path, out: Path) -> Path:
 
 def _regain(src: Path, dst: Path, factors: dict[str, float]) -> Path:
     """Copy a result directory with some gains scaled, its spec entries re-evaluated."""
-    from workbench.optimize.design import Design
+    from workbench.design import load_design
     from workbench.report.data import spec_results
 
     shutil.copytree(src, dst)
     result = json.loads((dst / "result.json").read_text())
-    design = Design(result["design"]["file"])
+    design = load_design(result["design"]["file"])
     gains = {k: v * factors.get(k, 1.0) for k, v in result["gains"].items()}
     by_key = {s["key"]: s for s in result["specs"]}
     for spec, res in spec_results(design, gains):

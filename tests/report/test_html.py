@@ -124,12 +124,12 @@ def test_no_external_references(latdir_report):
 def test_key_figures_match_python_control(latdir_result):
     """Crossover and rigid-body phase margin of the table against python-control on the
     exported broken-loop state-space model (an independent path: state space, dense grid)."""
-    from workbench.optimize.design import Design
+    from workbench.design import load_design
     from workbench.report.data import collect
 
     view = collect(latdir_result)
     result = json.loads((latdir_result / "result.json").read_text())
-    design = Design(result["design"]["file"])
+    design = load_design(result["design"]["file"])
     free = np.array([result["gains"][n] for n in design.architecture.gain_names])
     for axis in view.axes:
         L = design.architecture.loop_model("broken", axis, free).to_control()

@@ -3,8 +3,8 @@ files: every spec evaluates with an exact gradient that matches central finite d
 import numpy as np
 import pytest
 
-from workbench.control.architecture import Architecture
-from workbench.specs.spec_set import load_spec_set, repo_root
+from workbench.design import load_design
+from workbench.design.spec_sets import load_spec_set, repo_root
 
 from toy_analysis import central_difference
 
@@ -24,12 +24,12 @@ def check(spec, analysis):
 
 @pytest.fixture(scope="module")
 def latdir():
-    return Architecture.from_design(DESIGNS / "lctr_hover_latdir.yaml").evaluate()
+    return load_design(DESIGNS / "lctr_hover_latdir.yaml").architecture.evaluate()
 
 
 @pytest.fixture(scope="module")
 def heave():
-    return Architecture.from_design(DESIGNS / "lctr_hover_heave.yaml").evaluate()
+    return load_design(DESIGNS / "lctr_hover_heave.yaml").architecture.evaluate()
 
 
 def test_heave_design_full_acah_set(heave):

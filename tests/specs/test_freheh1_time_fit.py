@@ -5,9 +5,9 @@ import control
 import numpy as np
 import pytest
 
-from workbench.control.architecture import Architecture
+from workbench.design import load_design
 from workbench.specs.loes import FreHeH1, closed_loop_step, first_order_step_fit
-from workbench.specs.spec_set import repo_root
+from workbench.design.spec_sets import repo_root
 
 T_GRID = np.linspace(0.0, 5.0, 501)
 
@@ -48,7 +48,7 @@ def test_implicit_gradient_matches_refitting():
 
 @pytest.fixture(scope="module")
 def heave():
-    arch = Architecture.from_design(repo_root() / "designs" / "lctr_hover_heave.yaml")
+    arch = load_design(repo_root() / "designs" / "lctr_hover_heave.yaml").architecture
     return arch.evaluate(np.array([0.45, -0.03]))
 
 

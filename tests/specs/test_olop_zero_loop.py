@@ -4,14 +4,14 @@ spec must grade it Level 1 instead of failing on log(0)."""
 import control
 import numpy as np
 
-from workbench.control.architecture import Architecture
+from workbench.design import load_design
 from workbench.specs.base import ABSENT_COMPONENT
 from workbench.specs.olop import OlpOpG1
-from workbench.specs.spec_set import repo_root
+from workbench.design.spec_sets import repo_root
 
 
 def test_zero_feedback_gains_give_level_1():
-    arch = Architecture.from_design(repo_root() / "designs" / "lctr_hover_heave.yaml")
+    arch = load_design(repo_root() / "designs" / "lctr_hover_heave.yaml").architecture
     an = arch.evaluate(np.zeros(len(arch.gain_names)))
     L = arch.loop_model("broken", "heave", np.zeros(len(arch.gain_names))).to_control()
     assert abs(complex(control.evalfr(L, 3j))) == 0.0

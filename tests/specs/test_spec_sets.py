@@ -8,7 +8,7 @@ import pytest
 from workbench.config import loads_yaml
 from workbench.errors import SpecError, WorkbenchError
 from workbench.specs import get_spec_class
-from workbench.specs.spec_set import load_spec_set, repo_root
+from workbench.design.spec_sets import load_spec_set, repo_root
 
 ACAH = repo_root() / "specs" / "acah_hover.yaml"
 TRC = repo_root() / "specs" / "trc_hover.yaml"
@@ -127,15 +127,15 @@ def test_override_matching_nothing_is_located(tmp_path):
 def test_cli_exits_2_on_bad_set(tmp_path):
     path = tmp_path / "bad.yaml"
     path.write_text(BAD[0][0])
-    proc = subprocess.run([sys.executable, "-m", "workbench.specs.spec_set", str(path)],
+    proc = subprocess.run([sys.executable, "-m", "workbench.cli", "specs", "--set", str(path)],
                           capture_output=True, text=True)
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "unknown spec 'StbMgG9'" in lines[0] and "Traceback" not in proc.stderr
 
 def test_cli_lists_a_good_set(capsys):
-    from workbench.specs.spec_set import main
-    assert main([str(ACAH), "--axes", "roll"]) == 0
+    from workbench.cli import main
+    assert main(["specs", "--set", str(ACAH), "--axes", "roll"]) == 0
     assert "StbMgG1.roll" in capsys.readouterr().out
 
 

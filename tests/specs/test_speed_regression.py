@@ -86,19 +86,20 @@ def _cases(seed=0):
     from toy_analysis import latdir_toy
     from workbench.config import load_yaml
     from workbench.control.architecture import Architecture
-    from workbench.optimize.design import Design
-    from workbench.specs.spec_set import load_spec_set
+    from workbench.control.gains import gain_table
+    from workbench.design import architecture_from_sections, load_design
+    from workbench.design.spec_sets import load_spec_set
 
     out = {}
     for name in ("lctr_hover_latdir", "lctr_hover_heave"):
-        d = Design(ROOT / "designs" / f"{name}.yaml")
+        d = load_design(ROOT / "designs" / f"{name}.yaml")
         x0 = d.initial_gains
         x1 = np.clip(1.1 * x0 + 0.02 * (d.upper - d.lower), d.lower, d.upper)
-        arch = Architecture(_perturbed(d.plant, seed), d.document["architecture"], d.document["gains"], name=name)
+        arch = Architecture(_perturbed(d.plant, seed), d.file.architecture, gain_table(d.file.gains), name=name)
         out[name] = (d.specs, arch, [x0, x1])
     plant = latdir_toy(flexible_modes=47, seed=3, first_mode=5.3).plant
     doc = load_yaml(ROOT / "designs" / "lctr_hover_latdir.yaml")
-    arch = Architecture(_perturbed(plant, seed), doc["architecture"], doc["gains"], name="latdir_flex100")
+    arch = architecture_from_sections(_perturbed(plant, seed), doc["architecture"], doc["gains"], name="latdir_flex100")
     specs = load_spec_set(ROOT / "specs" / "acah_hover.yaml", axes=arch.axes())
     x0 = arch.initial_gains
     out["latdir_flex100"] = (specs, arch, [x0, 0.9 * x0])

@@ -10,7 +10,7 @@ import hashlib
 import json
 from importlib import metadata
 from pathlib import Path
-from typing import Any, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -18,7 +18,7 @@ import pandas as pd
 from workbench.aircraft.aircraft_data import load_aircraft
 from workbench.aircraft.linearize import linearize
 from workbench.aircraft.trim import TrimCondition, trim
-from workbench.config import atomic_write, check_keys, recording_inputs, where
+from workbench.config import atomic_write, recording_inputs
 from workbench.errors import ConfigError, WorkbenchError
 from workbench.lti.linear_model import LinearModel
 
@@ -135,65 +135,57 @@ def modes_command(model_path, speed_kt: float = 0.0) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def plant_from_design_section(section: Any, base_dir, source: str = "<plant>") -> LinearModel:
-    """The plant of a design file's ``plant: {aircraft: ..., condition: {...}}`` section.
+def cached_aircraft_plant(model_path, condition: Mapping[str, Any] | None = None,
+                          reduce: Sequence | None = None, cache_dir=None) -> LinearModel:
+    """An aircraft model trimmed and linearized at a condition, through a content-keyed cache.
 
-    Trimmed and linearized on demand and cached under ``<base_dir>/reports/.cache/``. An entry
-    is named by the SHA-256 of the model file's content, the condition, ``reduce`` and the code
-    that builds plants (:func:`_plant_key`), and holds beside the model the content digest of
-    every file the build read (``<entry>.inputs.json``: the model file, the files it includes,
-    airfoil tables, mode shapes); it is used only while all of them are unchanged, so editing an
-    included airfoil file trims afresh. The cache holds the model before ``drop_states`` is
-    applied, so designs that differ only in the states they drop share one entry.
+    An entry of ``cache_dir`` is named by the SHA-256 of the model file's content, the condition,
+    ``reduce`` and the code that builds plants (:func:`_plant_key`), and holds beside the model
+    the content digest of every file the build read (``<entry>.inputs.json``: the model file,
+    the files it includes, airfoil tables, mode shapes); it is used only while all of them are
+    unchanged, so editing an included airfoil file trims afresh.
 
     Parameters
     ----------
-    section : mapping
-        ``aircraft`` (path relative to ``base_dir``), optional ``condition`` {``speed_kt``,
-        ``climb_deg``, ``turn_rate_deg_s``, ``nacelle_deg`` {nacelle: deg}}, optional
-        ``reduce`` (list of state groups), optional ``drop_states`` (list of ignorable state
-        names, see :func:`apply_drop_states`).
-    base_dir : path-like
-    source : str
-        Location for messages when ``section`` is a plain mapping (a section read by
-        :func:`workbench.config.load_yaml` locates itself).
+    model_path : path-like
+        The aircraft model file.
+    condition : mapping, optional
+        ``speed_kt`` (kt), ``climb_deg`` (deg), ``turn_rate_deg_s`` (deg/s), ``nacelle_deg``
+        ({nacelle: deg}); missing entries take :func:`linearize_command`'s defaults.
+    reduce : sequence of state groups, optional
+        Quasi-static reduction (see :func:`linearize_command`).
+    cache_dir : path-like, optional
+        Folder of the cache; ``None`` trims every time.
 
     Returns
     -------
     LinearModel
-        The linearized plant without the dropped states.
 
     Raises
     ------
     ConfigError
-        An unknown field, a missing model file, or a ``drop_states`` entry that is not an
-        ignorable state; located at the field.
+        The model file does not exist; or what the trim raises.
     """
-    check_keys(section, ("aircraft", "condition", "reduce", "drop_states"), source)
-    base = Path(base_dir)
-    path = base / str(section["aircraft"])
+    path = Path(model_path)
     if not path.is_file():
-        raise ConfigError(f"aircraft model {section['aircraft']!r} not found",
-                          where(section, "aircraft", source))
-    located_condition = section.get("condition", {}) or {}
-    check_keys(located_condition, ("speed_kt", "climb_deg", "turn_rate_deg_s", "nacelle_deg"),
-               source)
-    condition = dict(located_condition)
-    reduce = list(section.get("reduce", []) or [])
-    cache = base / "reports" / ".cache" / f"{path.stem}_{_plant_key(path, condition, reduce)}.npz"
-    model = _cached_plant(cache)
-    if model is None:
-        nacelles = {str(k): float(v) for k, v in (condition.pop("nacelle_deg", {}) or {}).items()}
-        with recording_inputs() as inputs:
-            model = linearize_command(path, None, reduce=reduce or None, nacelle_deg=nacelles or None,
-                                      **{k: float(v) for k, v in condition.items()})
+        raise ConfigError("aircraft model file not found", str(path))
+    condition = dict(condition or {})
+    reduce = list(reduce or [])
+    cache = None
+    if cache_dir is not None:
+        cache = Path(cache_dir) / f"{path.stem}_{_plant_key(path, condition, reduce)}.npz"
+        model = _cached_plant(cache)
+        if model is not None:
+            return model
+    nacelles = {str(k): float(v) for k, v in (condition.pop("nacelle_deg", {}) or {}).items()}
+    with recording_inputs() as inputs:
+        model = linearize_command(path, None, reduce=reduce or None, nacelle_deg=nacelles or None,
+                                  **{k: float(v) for k, v in condition.items()})
+    if cache is not None:
         cache.parent.mkdir(parents=True, exist_ok=True)
         model.save(cache)
         manifest = {"inputs": {str(p): _file_digest(p) for p in sorted(inputs | {path.resolve()})}}
         atomic_write(cache.with_suffix(".inputs.json"), json.dumps(manifest, indent=1) + "\n")
-    if "drop_states" in section:
-        model = apply_drop_states(model, section["drop_states"],
-                                  where(section, "drop_states", source))
     return model
 
 
@@ -233,37 +225,3 @@ def _cached_plant(cache: Path) -> LinearModel | None:
         return LinearModel.load(cache)
     except (OSError, ValueError, KeyError, TypeError, WorkbenchError):
         return None          # a damaged entry is rebuilt, never trusted
-
-
-def apply_drop_states(plant: LinearModel, names: Any, location: str = "<plant>") -> LinearModel:
-    """A design file's ``plant.drop_states`` applied to its plant, whatever the plant's source.
-
-    The design-file form of :meth:`LinearModel.drop_ignorable_states` (exact removal of states
-    no other state reads, and of the outputs that read them): the same operation, with its
-    errors as :class:`ConfigError` at the field. Used for aircraft plants by
-    :func:`plant_from_design_section` and for stored plants by the design loader.
-
-    Parameters
-    ----------
-    plant : LinearModel
-    names : list of str
-        The field's value: the states to remove.
-    location : str
-        ``file:line: field plant.drop_states``.
-
-    Returns
-    -------
-    LinearModel
-        ``metadata["dropped_states"]`` lists the removed states.
-
-    Raises
-    ------
-    ConfigError
-        Not a list of state names, an unknown state, or a state other states depend on.
-    """
-    if not isinstance(names, list):
-        raise ConfigError("drop_states is a list of state names", location)
-    try:
-        return plant.drop_ignorable_states(names)
-    except WorkbenchError as exc:
-        raise ConfigError(f"drop_states: {exc.message} (plant {plant.name!r})", location) from None

@@ -30,72 +30,31 @@ Loop breaking: the break entry ``beta_a`` of axis ``a`` sits between the actuato
 injecting ``e`` at the actuator gives the broken-loop transfer ``L = -u_cmd/e`` with every other
 loop closed (negative-feedback convention, closed loop ``1/(1+L)``).
 
-Design YAML (``architecture:`` and ``gains:``)
------------------------------------------------
-::
-
-    architecture:
-      actuators: {natural_frequency_hz: 8.0, damping: 0.7, position_limit: 10, rate_limit: 100}
-      delay_order: 2                      # Pade order of the equivalent delays
-      algebraic_loops: error              # or "solve" (ideal actuators, exact LFT)
-      signals:                            # derived feedback signals (plant-output combinations)
-        a_z_mode: {combine: {a_z_wingtip: 1.0, p_dot: 38.7}}          # Eqn 6.6, or
-        a_z_mode2: {isolate: {left: a_l, right: a_r, cg: p_dot, arm: 38.7, symmetric: false}}
-      turbulence:                         # CETI at the actuators (one white-noise source)
-        provenance: "assumed: ..."
-        strain: [strain_root_beam]
-        filters: {roll: {gain: 0.05, break_frequency: 1.0}}
-      nacelles: [{torque: tq, angle: nac, rate: nac_dot, proportional: 64, derivative: 14.4}]
-      axes:
-        roll:
-          stick: dlat                     # name of the pilot input of this axis (in)
-          actuator: dlat                  # plant input the axis drives
-          actuator_dynamics: none         # optional: override of `actuators` (or none = ideal)
-          response: phi                   # controlled response (plant output or signal)
-          crossover: 2.0                  # expected crossover, rad/s (for crossover/5)
-          command_model: {type: acah, gain: 0.2, natural_frequency: 1.0, damping: 1.0}
-          delay: auto                     # s, or auto = actuator 2 zeta / wn
-          inverse: {type: fit, output: p, order: 1, range: [1, 10]}   # or {gain:, time_constant:}
-          notches:
-            feedforward: [{frequency: 16.6, damping_num: 0.05, damping_den: 0.7}]
-            feedback: [...]               # on the summed rigid-body PID output (Fig. 6.4)
-          crossfeeds: [{to: yaw, gain: fit, output: r}]    # Eqn 6.5; or a number or gain name
-          feedback:
-            - {signal: phi, reference: 0, proportional: K_phi, integral_ratio: crossover/5}
-            - {signal: p_meas, reference: 1, proportional: K_p, notches: [...]}
-          structural:
-            - {signal: a_z_mode, proportional: K_str, pi_ratio: 10}
-          disturbance: {phi: 1.0}         # output disturbance weights (default: the response)
-    gains:
-      K_phi: {initial: -2.0, bounds: [-20.0, 0.0]}      # free
-      K_phi_I: {tie: K_phi, ratio: 0.4}                # tied
-      K_x: {value: 1.0}                                # fixed
-
-``reference`` is the derivative order of the (delayed) command-model output the signal is
-compared with (0: the command, 1: its rate, ...; ``none``: regulate to zero). ``proportional``,
-``integral``, ``derivative`` take a gain name or a fixed number; ``integral_ratio`` (number or
-``crossover/5``) ties the integral to the proportional gain, as does ``pi_ratio`` for structural
-PI (Eqn 6.7). Gains multiply the error ``reference - signal``, so a positive gain is negative
-feedback when the plant's on-axis response is positive.
+Definition
+----------
+The architecture is described by a typed
+:class:`~workbench.control.architecture_definition.ArchitectureDefinition` and a
+:class:`~workbench.control.gains.GainTable`; a design file's ``architecture:`` and ``gains:``
+sections are read into them by the design stage (:mod:`workbench.design.architecture_file`,
+which documents the YAML). This module validates what needs the plant (signal names, fits) at
+the locations the definitions carry, and wires the system.
 """
 from __future__ import annotations
 
-import math
-import re
 from collections import OrderedDict
-from dataclasses import dataclass, field
-from typing import Any, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Sequence
 
 import numpy as np
 import scipy.linalg as sla
 
-from workbench.config import YamlMap, as_number, check_keys, require, where
+from workbench.control import control_law as cl
 from workbench.control.analysis import PATH_KINDS, Response
-from workbench.control.blocks import (Actuator, CommandModel, InversePlant, NacelleController, Notch,
-                                      PadeDelay, TurbulenceFilter, _static, _tf_model,
-                                      acah_command_model, crossfeed_gain, first_order_command_model,
-                                      fit_inverse_plant, integral_ratio_for_crossover,
-                                      modal_acceleration_weights)
+from workbench.control.architecture_definition import (ArchitectureDefinition, AxisDefinition,
+                                                       FeedbackDefinition, NacelleDefinition, SignalRef)
+from workbench.control.blocks import (Actuator, CommandModel, InversePlant, PadeDelay, TurbulenceFilter,
+                                      _static, _tf_model, crossfeed_gain, fit_inverse_plant)
+from workbench.control.gains import GainTable
 from workbench.errors import ArchitectureError, ConfigError
 from workbench.lti.linear_model import LinearModel
 
@@ -103,178 +62,6 @@ from workbench.lti.linear_model import LinearModel
 LOOP_CONVENTION = ("L is the loop transfer from the signal injected at the actuator input to the "
                    "actuator command returning to the break, sign-inverted: the closed loop is "
                    "1/(1+L) (negative feedback); all other loops closed")
-
-
-# ====================================================================== gains
-@dataclass(frozen=True)
-class GainTable:
-    """All gains of a design: free, fixed and tied, and the affine map from the free ones.
-
-    Attributes
-    ----------
-    names : tuple of str
-        Every gain, in file order.
-    free : tuple of str
-        The free gains (the optimiser's variables), in file order.
-    initial : ndarray
-        Initial values of the free gains.
-    bounds : ndarray, shape (n_free, 2)
-        Lower and upper bounds (``-inf``/``inf`` when not given).
-    offset : ndarray
-        ``theta = offset + J @ free``: values of fixed gains (and of gains tied to them).
-    J : ndarray, shape (n_gains, n_free)
-        Sensitivity of every gain to the free ones (1 on a free gain, ratio on a tied one).
-    where : dict
-        Location of every gain's definition, for messages.
-    ties : dict
-        ``{tied gain: the gain it is tied to}``.
-    """
-
-    names: tuple
-    free: tuple
-    initial: np.ndarray
-    bounds: np.ndarray
-    offset: np.ndarray
-    J: np.ndarray
-    where: dict
-    ties: dict = field(default_factory=dict)
-    #: Free gains given without an initial value (started at the middle of their bounds; the
-    #: optimiser's loop-shaping heuristic then sets them).
-    missing_initial: tuple = ()
-
-    def index(self, name: str) -> int:
-        """Index of a gain in :attr:`names`."""
-        return self.names.index(name)
-
-    def values(self, free) -> np.ndarray:
-        """Every gain's value for free-gain values ``free``."""
-        free = np.asarray(free, dtype=float).reshape(-1)
-        if free.shape != (len(self.free),):
-            raise ArchitectureError(f"expected {len(self.free)} free gains ({', '.join(self.free)}), "
-                                    f"got {free.size}")
-        return self.offset + self.J @ free
-
-    def as_dict(self, free) -> dict[str, float]:
-        """``{gain name: value}`` of every gain."""
-        return dict(zip(self.names, map(float, self.values(free))))
-
-    def free_from_mapping(self, mapping: dict, source: str = "<gains>") -> np.ndarray:
-        """Free-gain vector from ``{name: value}`` (missing free gains keep their initial value).
-
-        Raises
-        ------
-        ConfigError
-            A name is not a free gain of the design.
-        """
-        out = self.initial.copy()
-        for name, value in mapping.items():
-            if name not in self.free:
-                kind = "a fixed or tied gain" if name in self.names else "not a gain of this design"
-                raise ConfigError(f"gain {name!r} is {kind} (free gains: {', '.join(self.free)})",
-                                  where(mapping, name, source))
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-                raise ConfigError(f"gain {name!r} must be a finite number, got {value!r}",
-                                  where(mapping, name, source))
-            out[self.free.index(name)] = float(value)
-        return out
-
-
-def parse_gains(section: Any, context: str = "<gains>") -> GainTable:
-    """Read the ``gains:`` section.
-
-    Each entry is ``{initial: x, bounds: [lo, hi]}`` (free), ``{value: x}`` or ``{initial: x,
-    free: false}`` or a bare number (fixed), or ``{tie: other, ratio: r}`` (tied: ``r x other``).
-
-    Raises
-    ------
-    ArchitectureError
-        A tie to an unknown gain, a cycle of ties.
-    ConfigError
-        A malformed entry (located).
-    """
-    if not isinstance(section, dict) or not section:
-        raise ConfigError("the gains section must be a non-empty mapping of gain definitions",
-                          where(section, None, context))
-    names = list(section)
-    kind: dict[str, tuple] = {}
-    locs = {}
-    missing: list[str] = []
-    for name in names:
-        entry = section[name]
-        locs[name] = where(section, name, context)
-        if isinstance(entry, (int, float)) and not isinstance(entry, bool):
-            kind[name] = ("fixed", float(entry))
-            continue
-        if not isinstance(entry, dict):
-            raise ConfigError("a gain is a number (fixed) or a mapping with initial/bounds, value, "
-                              "or tie/ratio", locs[name])
-        check_keys(entry, ["initial", "bounds", "free", "value", "tie", "ratio", "units",
-                           "description"], context)
-        if "tie" in entry:
-            target = require(entry, "tie", str, context)
-            ratio = as_number(entry, "ratio", context) if "ratio" in entry else 1.0
-            kind[name] = ("tie", target, ratio)
-        elif "value" in entry:
-            kind[name] = ("fixed", as_number(entry, "value", context))
-        else:
-            if "initial" not in entry and "bounds" not in entry:
-                raise ConfigError("a free gain needs 'initial' or 'bounds' (or use 'value' to fix it)",
-                                  locs[name])
-            init = as_number(entry, "initial", context) if "initial" in entry else None
-            if entry.get("free", True) is False:
-                if init is None:
-                    raise ConfigError("a fixed gain needs 'initial' or 'value'", locs[name])
-                kind[name] = ("fixed", init)
-                continue
-            lo, hi = -math.inf, math.inf
-            if "bounds" in entry:
-                b = entry["bounds"]
-                if (not isinstance(b, list) or len(b) != 2
-                        or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in b)):
-                    raise ConfigError("bounds must be [lower, upper] numbers", where(entry, "bounds", context))
-                lo, hi = float(b[0]), float(b[1])
-                if not (math.isfinite(lo) and math.isfinite(hi)):
-                    raise ConfigError("bounds must be finite numbers", where(entry, "bounds", context))
-                if not lo < hi:
-                    raise ConfigError(f"bounds [{lo}, {hi}]: lower must be below upper",
-                                      where(entry, "bounds", context))
-                if init is None:
-                    init = 0.5 * (lo + hi)
-                    missing.append(name)
-                if not lo <= init <= hi:
-                    raise ConfigError(f"initial value {init} is outside the bounds [{lo}, {hi}]",
-                                      where(entry, "initial", context))
-            kind[name] = ("free", init, lo, hi)
-    free = [n for n in names if kind[n][0] == "free"]
-    n, nf = len(names), len(free)
-    J = np.zeros((n, nf))
-    offset = np.zeros(n)
-
-    def resolve(name, chain):
-        k = kind[name]
-        if k[0] == "free":
-            return None, free.index(name), 1.0
-        if k[0] == "fixed":
-            return k[1], None, 1.0
-        target = k[1]
-        if target not in kind:
-            raise ArchitectureError(f"gain {name!r} is tied to unknown gain {target!r} "
-                                    f"(defined: {', '.join(names)})", locs[name])
-        if target in chain:
-            raise ArchitectureError(f"ties form a cycle: {' -> '.join(chain + [target])}", locs[name])
-        value, j, r = resolve(target, chain + [target])
-        return (None if value is None else k[2] * value), j, k[2] * r
-
-    for i, name in enumerate(names):
-        value, j, r = resolve(name, [name])
-        if j is None:
-            offset[i] = value
-        else:
-            J[i, j] = r
-    initial = np.array([kind[f][1] for f in free])
-    bounds = np.array([[kind[f][2], kind[f][3]] for f in free]).reshape(nf, 2)
-    ties = {n: k[1] for n, k in kind.items() if k[0] == "tie"}
-    return GainTable(tuple(names), tuple(free), initial, bounds, offset, J, locs, ties, tuple(missing))
 
 
 # ====================================================================== parsed architecture
@@ -323,60 +110,6 @@ class _Axis:
     crossover: float | None = None
 
 
-_ALLOWED_ARCH = ["actuators", "delay_order", "algebraic_loops", "signals", "turbulence", "nacelles",
-                 "axes", "strain"]
-_ALLOWED_AXIS = ["stick", "actuator", "actuator_dynamics", "response", "crossover", "command_model",
-                 "delay", "inverse", "notches", "crossfeeds", "feedback", "structural", "disturbance",
-                 "description"]
-
-
-def _num(mapping, key, context, default=None):
-    if key not in mapping:
-        if default is None:
-            raise ConfigError(f"missing required field {key!r}", where(mapping, None, context))
-        return default
-    return as_number(mapping, key, context)
-
-
-def _notches(seq, context, prefix) -> list[Notch]:
-    if seq is None:
-        return []
-    if not isinstance(seq, list):
-        raise ConfigError("notches must be a list of {frequency, damping_num, damping_den}",
-                          where(seq, None, context))
-    out = []
-    for i, n in enumerate(seq):
-        if not isinstance(n, dict):
-            raise ConfigError("a notch is a mapping {frequency, damping_num, damping_den}",
-                              where(seq, i, context))
-        check_keys(n, ["frequency", "damping_num", "damping_den"], context)
-        try:
-            out.append(Notch(_num(n, "frequency", context), _num(n, "damping_num", context),
-                             _num(n, "damping_den", context), name=f"{prefix}{i}"))
-        except ArchitectureError as exc:
-            raise ArchitectureError(exc.message, where(seq, i, context)) from None
-    return out
-
-
-def _actuator(spec, context, name, default: Actuator | None) -> Actuator | None:
-    if spec is None:
-        return default
-    if spec == "none":
-        return None
-    if not isinstance(spec, dict):
-        raise ConfigError("actuator dynamics: a mapping {natural_frequency_hz, damping, "
-                          "position_limit, rate_limit} or 'none' (ideal)", where(spec, None, context))
-    check_keys(spec, ["natural_frequency_hz", "damping", "position_limit", "rate_limit"], context)
-    base = default or Actuator()
-    try:
-        return Actuator(_num(spec, "natural_frequency_hz", context, base.natural_frequency_hz),
-                        _num(spec, "damping", context, base.damping),
-                        _num(spec, "position_limit", context, 0.0) or base.position_limit,
-                        _num(spec, "rate_limit", context, 0.0) or base.rate_limit, name=name)
-    except ArchitectureError as exc:
-        raise ArchitectureError(exc.message, where(spec, None, context)) from None
-
-
 class Architecture:
     """The model-following control architecture over one plant, as functions of the gains.
 
@@ -384,31 +117,33 @@ class Architecture:
     ----------
     plant : LinearModel
         Bare airframe with named inputs (actuators) and outputs (sensors, strains).
-    architecture : mapping
-        The design file's ``architecture:`` section (see the module docstring).
-    gains : mapping
-        The ``gains:`` section.
+    definition : ArchitectureDefinition
+        Axes, signals, nacelle loops and turbulence (:mod:`workbench.control.architecture_definition`).
+    gains : GainTable
+        Every gain the definition names (:func:`workbench.control.gains.gain_table`).
     name : str
         Design name.
     source : str
-        File the sections came from (for messages).
+        The design file, if any (recorded in exported models; messages use the definitions'
+        own locations).
 
     Raises
     ------
     ArchitectureError, ConfigError
-        With the file, line and field: an unknown plant signal, a gain used but not defined, a
-        tie to an unknown gain, an algebraic loop, a malformed field.
+        At the location the definition carries: an unknown plant signal, a gain used but not
+        defined or defined but not used, an algebraic loop.
     """
 
-    def __init__(self, plant: LinearModel, architecture: Any, gains: Any, name: str = "design",
-                 source: str = "<design>"):
+    def __init__(self, plant: LinearModel, definition: ArchitectureDefinition, gains: GainTable,
+                 name: str = "design", source: str = "<design>"):
         self.name = name
         self.source = source
         self.bare_plant = plant
-        self.gain_table = parse_gains(gains, source)
+        self.definition = definition
+        self.gain_table = gains
         self._grid_cache: OrderedDict = OrderedDict()
         self._small_grid_cache: OrderedDict = OrderedDict()
-        self._parse(architecture)
+        self._realise(definition)
         self._build()
 
     # ------------------------------------------------------------------ public facts
@@ -466,144 +201,64 @@ class Architecture:
         """The design at free-gain values ``gains`` (default: initial) as an ``Analysis``."""
         return DesignAnalysis(self, self.initial_gains if gains is None else gains)
 
-    # ------------------------------------------------------------------ parsing
-    def _loc(self, mapping, key=None) -> str:
-        return where(mapping, key, self.source)
-
-    def _signal(self, spec, mapping, key) -> dict[str, float]:
+    # ------------------------------------------------------------------ realisation
+    def _signal(self, ref: SignalRef) -> dict[str, float]:
         """Weights over plant outputs of a signal given by name or as an inline combination."""
-        loc = self._loc(mapping, key)
-        if isinstance(spec, str):
-            if spec in self.plant.outputs:
-                return {spec: 1.0}
-            if spec in self._signals:
-                return dict(self._signals[spec])
-            raise ArchitectureError(f"unknown signal {spec!r}: not an output of plant "
+        if ref.name is not None:
+            if ref.name in self.plant.outputs:
+                return {ref.name: 1.0}
+            if ref.name in self._signals:
+                return dict(self._signals[ref.name])
+            raise ArchitectureError(f"unknown signal {ref.name!r}: not an output of plant "
                                     f"{self.plant.name!r} ({', '.join(self.plant.outputs)}) nor a "
-                                    f"signal of architecture.signals", loc)
-        if isinstance(spec, dict):
-            return self._combination(spec, loc)
-        raise ConfigError("a signal is a plant output name or a mapping {output: weight}", loc)
+                                    f"signal of architecture.signals", ref.where)
+        return self._combination(ref.weights, ref.weight_where, ref.where)
 
-    def _combination(self, spec, loc) -> dict[str, float]:
+    def _combination(self, weights, weight_where, loc) -> dict[str, float]:
         out = {}
-        for k, v in spec.items():
+        for k, v in weights.items():
             if k not in self.plant.outputs:
                 raise ArchitectureError(f"unknown plant signal {k!r} (outputs of {self.plant.name!r}: "
-                                        f"{', '.join(self.plant.outputs)})", where(spec, k, self.source))
-            out[k] = as_number(spec, k, self.source)
+                                        f"{', '.join(self.plant.outputs)})", weight_where.get(k, loc))
+            out[k] = float(v)
         return out
 
-    def _gain_ref(self, mapping, key) -> tuple[str | None, float]:
+    def _gain_ref(self, value, loc) -> tuple[str | None, float]:
         """A gain field: a gain name (must be defined) or a fixed number."""
-        value = mapping[key]
         if isinstance(value, str):
             if value not in self.gain_table.names:
                 raise ArchitectureError(f"gain {value!r} is used but not defined in the gains section "
-                                        f"(defined: {', '.join(self.gain_table.names)})",
-                                        self._loc(mapping, key))
+                                        f"(defined: {', '.join(self.gain_table.names)})", loc)
             self._used_gains.add(value)
             return value, 1.0
-        return None, as_number(mapping, key, self.source)
+        return None, float(value)
 
-    def _parse(self, arch):
-        src = self.source
-        if not isinstance(arch, dict):
-            raise ConfigError("the architecture section must be a mapping", where(arch, None, src))
-        check_keys(arch, _ALLOWED_ARCH, src)
+    def _output(self, name: str, loc: str) -> str:
+        if name not in self.plant.outputs:
+            raise ArchitectureError(f"unknown plant signal {name!r}: not an output of plant "
+                                    f"{self.plant.name!r} ({', '.join(self.plant.outputs)})", loc)
+        return name
+
+    def _realise(self, d: ArchitectureDefinition):
+        """Check the definition against the plant and realise its blocks (canonical block names:
+        the wiring of :meth:`_build` refers to them)."""
         self._used_gains: set[str] = set()
-        self.algebraic_loops = arch.get("algebraic_loops", "error")
-        if self.algebraic_loops not in ("error", "solve"):
-            raise ConfigError("algebraic_loops must be 'error' or 'solve'", self._loc(arch, "algebraic_loops"))
-        self.delay_order = int(_num(arch, "delay_order", src, 2.0)) if "delay_order" in arch else 2
+        self.algebraic_loops = d.algebraic_loops
+        self.delay_order = d.delay_order
+        if not d.axes:
+            raise ConfigError("an architecture needs at least one axis", d.where)
         # nacelle loops are closed around the plant first: their gains are fixed (Sec. 6.2.1)
-        self.plant = self._close_nacelles(self.bare_plant, arch.get("nacelles"), arch)
-        self._signals: dict[str, dict] = {}
-        sig = arch.get("signals") or {}
-        if not isinstance(sig, dict):
-            raise ConfigError("signals must be a mapping of name: {combine: ...} or {isolate: ...}",
-                              self._loc(arch, "signals"))
-        for sname, sdef in sig.items():
-            loc = self._loc(sig, sname)
-            if not isinstance(sdef, dict) or len(sdef) != 1 or next(iter(sdef)) not in ("combine", "isolate"):
-                raise ConfigError("a signal is {combine: {output: weight}} or {isolate: {left, right, "
-                                  "cg, arm, symmetric}} (Eqn 6.6)", loc)
-            if "combine" in sdef:
-                self._signals[sname] = self._combination(sdef["combine"], loc)
-            else:
-                iso = sdef["isolate"]
-                check_keys(iso, ["left", "right", "cg", "arm", "symmetric"], src)
-                w = modal_acceleration_weights(require(iso, "left", str, src), iso.get("right"),
-                                               require(iso, "cg", str, src), _num(iso, "arm", src),
-                                               bool(iso.get("symmetric", False)))
-                self._signals[sname] = self._combination(YamlMap(w) if not isinstance(w, YamlMap) else w,
-                                                         where(iso, None, src))
-        default_act = _actuator(arch.get("actuators", {}), src, "actuator", Actuator())
-        axes = require(arch, "axes", dict, src)
-        if not axes:
-            raise ConfigError("architecture.axes is empty", self._loc(arch, "axes"))
+        self.plant = self._close_nacelles(self.bare_plant, d.nacelles)
+        self._signals = {sd.name: self._combination(sd.weights, sd.weight_where, sd.where) for sd in d.signals}
         self._axes: dict[str, _Axis] = {}
         self._uses: list[_Use] = []
-        pending_cf = []
-        for aname, ax in axes.items():
-            if not isinstance(ax, dict):
-                raise ConfigError("an axis is a mapping", self._loc(axes, aname))
-            check_keys(ax, _ALLOWED_AXIS, src)
-            act_in = require(ax, "actuator", str, src)
-            if act_in not in self.plant.inputs:
-                raise ArchitectureError(f"unknown plant signal {act_in!r}: not an input of plant "
-                                        f"{self.plant.name!r} ({', '.join(self.plant.inputs)})",
-                                        self._loc(ax, "actuator"))
-            if any(a.actuator_input == act_in for a in self._axes.values()):
-                raise ArchitectureError(f"plant input {act_in!r} is driven by two axes", self._loc(ax, "actuator"))
-            actuator = _actuator(ax.get("actuator_dynamics"), src, f"{aname}/act", default_act)
-            if actuator is not None:
-                actuator = Actuator(actuator.natural_frequency_hz, actuator.damping, actuator.position_limit,
-                                    actuator.rate_limit, name=f"{aname}/act")
-            response = self._signal(require(ax, "response", (str, dict), src), ax, "response")
-            crossover = _num(ax, "crossover", src) if "crossover" in ax else None
-            cm = self._command_model(ax, aname)
-            delay = None
-            if cm is not None:
-                dval = ax.get("delay", "auto")
-                if dval == "auto":
-                    tdel = actuator.equivalent_delay if actuator is not None else 0.0
-                else:
-                    tdel = _num(ax, "delay", src)
-                try:
-                    delay = PadeDelay(tdel, self.delay_order, name=f"{aname}/delay")
-                except ArchitectureError as exc:
-                    raise ArchitectureError(exc.message, self._loc(ax, "delay")) from None
-            inverse = self._inverse(ax, aname, act_in, cm)
-            notches = ax.get("notches") or {}
-            if not isinstance(notches, dict):
-                raise ConfigError("notches is a mapping {feedforward: [...], feedback: [...]}",
-                                  self._loc(ax, "notches"))
-            check_keys(notches, ["feedforward", "feedback"], src)
-            axis = _Axis(aname, require(ax, "stick", str, src), act_in, actuator, response, cm, delay, inverse,
-                         _notches(notches.get("feedforward"), src, f"{aname}/ffn"),
-                         _notches(notches.get("feedback"), src, f"{aname}/fbn"),
-                         where=self._loc(axes, aname), crossover=crossover)
-            self._axes[aname] = axis
-            for key, structural in (("feedback", False), ("structural", True)):
-                seq = ax.get(key) or []
-                if not isinstance(seq, list):
-                    raise ConfigError(f"{key} is a list of entries", self._loc(ax, key))
-                for i, entry in enumerate(seq):
-                    axis.entries.append(self._entry(axis, entry, seq, i, structural))
-            if "disturbance" in ax:
-                axis.disturbance = self._signal(ax["disturbance"], ax, "disturbance")
-            else:
-                if len(response) != 1 or next(iter(response.values())) != 1.0:
-                    raise ConfigError("the response is a combination: give `disturbance:` (the plant "
-                                      "outputs the output disturbance is added to)", self._loc(ax, "response"))
-                axis.disturbance = dict(response)
-            for i, cf in enumerate(ax.get("crossfeeds") or []):
-                pending_cf.append((aname, cf, ax["crossfeeds"], i))
-            self._uses.append(_Use(f"{aname}/beta", aname, None, 1.0, beta=True, where=axis.where))
-        for aname, cf, seq, i in pending_cf:
-            self._crossfeed(aname, cf, seq, i)
-        self._parse_turbulence(arch.get("turbulence"), arch)
+        self._crossfeeds: list[tuple] = []
+        for ax in d.axes:
+            self._axes[ax.name] = self._axis(ax)
+        for ax in d.axes:
+            for cf in ax.crossfeeds:
+                self._crossfeed(ax, cf)
+        self._turbulence(d)
         used = set(self._used_gains)
         for g in list(used):
             while g in self.gain_table.ties:
@@ -614,34 +269,56 @@ class Architecture:
             raise ArchitectureError(f"gain {unused[0]!r} is defined but not used by the architecture",
                                     self.gain_table.where[unused[0]])
 
-    def _close_nacelles(self, plant, spec, arch):
-        if not spec:
-            return plant
-        if not isinstance(spec, list):
-            raise ConfigError("nacelles is a list of nacelle loops", self._loc(arch, "nacelles"))
-        src = self.source
+    def _axis(self, ax: AxisDefinition) -> "_Axis":
+        a = ax.name
+        if a in self._axes:
+            raise ArchitectureError(f"axis {a!r} is defined twice", ax.where)
+        if ax.actuator_input not in self.plant.inputs:
+            raise ArchitectureError(f"unknown plant signal {ax.actuator_input!r}: not an input of plant "
+                                    f"{self.plant.name!r} ({', '.join(self.plant.inputs)})", ax.at("actuator"))
+        if any(other.actuator_input == ax.actuator_input for other in self._axes.values()):
+            raise ArchitectureError(f"plant input {ax.actuator_input!r} is driven by two axes", ax.at("actuator"))
+        actuator = None if ax.actuator is None else replace(ax.actuator, name=f"{a}/act")
+        response = self._signal(ax.response)
+        cm = None if ax.command_model is None else replace(ax.command_model, name=f"{a}/cm")
+        delay = None
+        if cm is not None:
+            try:
+                delay = PadeDelay(ax.delay, self.delay_order, name=f"{a}/delay")
+            except ArchitectureError as exc:
+                raise ArchitectureError(exc.message, ax.at("delay")) from None
+        axis = _Axis(a, ax.stick, ax.actuator_input, actuator, response, cm, delay, self._inverse(ax, cm),
+                     [replace(n, name=f"{a}/ffn{i}") for i, n in enumerate(ax.feedforward_notches)],
+                     [replace(n, name=f"{a}/fbn{i}") for i, n in enumerate(ax.feedback_notches)],
+                     where=ax.where, crossover=ax.crossover)
+        count = {False: 0, True: 0}
+        for entry in ax.feedback:
+            axis.entries.append(self._entry(axis, entry, count[entry.structural]))
+            count[entry.structural] += 1
+        if ax.disturbance is not None:
+            axis.disturbance = self._signal(ax.disturbance)
+        else:
+            if len(response) != 1 or next(iter(response.values())) != 1.0:
+                raise ConfigError("the response is a combination: give `disturbance:` (the plant "
+                                  "outputs the output disturbance is added to)", ax.at("response"))
+            axis.disturbance = dict(response)
+        self._uses.append(_Use(f"{a}/beta", a, None, 1.0, beta=True, where=axis.where))
+        return axis
+
+    def _close_nacelles(self, plant, nacelles: Sequence[NacelleDefinition]):
         model = plant
-        for i, n in enumerate(spec):
-            check_keys(n, ["torque", "angle", "rate", "command", "proportional", "integral_ratio",
-                           "derivative", "trim_deg", "limit_deg", "rate_limit_deg_s"], src)
-            torque, angle, rate = (require(n, k, str, src) for k in ("torque", "angle", "rate"))
-            for sig, pool, kind in ((torque, model.inputs, "input"), (angle, model.outputs, "output"),
-                                    (rate, model.outputs, "output")):
+        for i, n in enumerate(nacelles):
+            for sig, pool, kind in ((n.torque, model.inputs, "input"), (n.angle, model.outputs, "output"),
+                                    (n.rate, model.outputs, "output")):
                 if sig not in pool:
                     raise ArchitectureError(f"unknown plant signal {sig!r}: not an {kind} of plant "
-                                            f"{plant.name!r}", where(n, None, src))
-            ctrl = NacelleController(_num(n, "proportional", src), _num(n, "integral_ratio", src, 0.0),
-                                     _num(n, "derivative", src, 0.0), _num(n, "trim_deg", src, 86.0),
-                                     _num(n, "limit_deg", src, 9.0), _num(n, "rate_limit_deg_s", src, 7.5),
-                                     name=f"nacelle{i}")
-            cmd = n.get("command", f"{torque}/angle_cmd")
-            if not isinstance(cmd, str):
-                raise ConfigError("a nacelle command is the name of the new plant input",
-                                  where(n, "command", src))
+                                            f"{plant.name!r}", n.where)
+            ctrl = replace(n.controller, name=f"nacelle{i}")
+            cmd = n.command or f"{n.torque}/angle_cmd"
             joined = model.append(ctrl.model())
-            ins = [u for u in model.inputs if u != torque] + [f"nacelle{i}/angle_cmd"]
-            model = joined.connect([(angle, f"nacelle{i}/angle"), (rate, f"nacelle{i}/rate"),
-                                    (f"nacelle{i}/torque", torque)], inputs=ins, outputs=model.outputs,
+            ins = [u for u in model.inputs if u != n.torque] + [f"nacelle{i}/angle_cmd"]
+            model = joined.connect([(n.angle, f"nacelle{i}/angle"), (n.rate, f"nacelle{i}/rate"),
+                                    (f"nacelle{i}/torque", n.torque)], inputs=ins, outputs=model.outputs,
                                    name=plant.name)
             if cmd in model.inputs:
                 # nacelles sharing one command (both tilted together, e.g. the symmetric nacelle
@@ -651,205 +328,97 @@ class Architecture:
                 model = model.rename(inputs={f"nacelle{i}/angle_cmd": cmd})
         return model
 
-    def _command_model(self, ax, aname) -> CommandModel | None:
-        spec = ax.get("command_model")
-        if spec is None or spec == "none":
+    def _inverse(self, ax: AxisDefinition, cm: CommandModel | None) -> InversePlant | None:
+        spec = ax.inverse
+        if spec is None:
             return None
-        src = self.source
-        if not isinstance(spec, dict):
-            raise ConfigError("command_model is a mapping {type, ...} or 'none'", self._loc(ax, "command_model"))
-        check_keys(spec, ["type", "axis", "gain", "natural_frequency", "damping", "time_constant"], src)
-        kind = require(spec, "type", str, src)
-        name = f"{aname}/cm"
-        opt = {k: as_number(spec, k, src) for k in ("gain", "natural_frequency", "damping", "time_constant")
-               if k in spec}
-        try:
-            if kind == "acah":
-                ax_kind = spec.get("axis", "lateral")
-                if ax_kind not in ("lateral", "longitudinal"):
-                    raise ConfigError("command_model.axis must be lateral or longitudinal",
-                                      where(spec, "axis", src))
-                return acah_command_model(ax_kind, opt.get("gain"), opt.get("natural_frequency"),
-                                          opt.get("damping"), name=name)
-            if kind in ("heave", "yaw", "trc"):
-                return first_order_command_model(kind, opt.get("gain"), opt.get("time_constant"), name=name)
-            if kind == "rate":
-                return CommandModel(1, _num(spec, "gain", src), time_constant=_num(spec, "time_constant", src),
-                                    name=name)
-        except ArchitectureError as exc:
-            raise ArchitectureError(exc.message, self._loc(ax, "command_model")) from None
-        raise ConfigError(f"unknown command model type {kind!r} (acah, heave, yaw, trc, rate)",
-                          where(spec, "type", src))
-
-    def _inverse(self, ax, aname, act_in, cm) -> InversePlant | None:
-        spec = ax.get("inverse")
-        if spec is None or spec == "none":
-            return None
-        src = self.source
-        loc = self._loc(ax, "inverse")
         if cm is None:
-            raise ArchitectureError("an inverse plant needs a command model", loc)
-        if not isinstance(spec, dict):
-            raise ConfigError("inverse is {type: fit, output, order, range} or {gain, time_constant, "
-                              "order} or 'none'", loc)
-        check_keys(spec, ["type", "output", "order", "range", "gain", "time_constant"], src)
-        order = int(_num(spec, "order", src, float(cm.order - 1)))
-        if not 0 <= order <= cm.order - 1:
-            raise ConfigError(f"inverse order must be 0..{cm.order - 1} for this command model "
-                              "(it needs the command derivative above it)", where(spec, "order", src))
-        if spec.get("type", "given") == "fit":
-            out = require(spec, "output", str, src)
-            if out not in self.plant.outputs:
-                raise ArchitectureError(f"unknown plant signal {out!r}: not an output of plant "
-                                        f"{self.plant.name!r} ({', '.join(self.plant.outputs)})",
-                                        where(spec, "output", src))
-            rng = spec.get("range", [1.0, 10.0])
-            return fit_inverse_plant(self.plant, act_in, out, order, (float(rng[0]), float(rng[1])),
-                                     name=f"{aname}/inv")
+            raise ArchitectureError("an inverse plant needs a command model", spec.where)
+        if not 0 <= spec.order <= cm.order - 1:
+            raise ArchitectureError(f"inverse order must be 0..{cm.order - 1} for this command model "
+                                    "(it needs the command derivative above it)", spec.where)
+        name = f"{ax.name}/inv"
+        if spec.fit_output is not None:
+            out = self._output(spec.fit_output, spec.where)
+            return fit_inverse_plant(self.plant, ax.actuator_input, out, spec.order, spec.fit_range, name=name)
         try:
-            return InversePlant(_num(spec, "gain", src), _num(spec, "time_constant", src), order,
-                                name=f"{aname}/inv")
+            return InversePlant(spec.gain, spec.time_constant, spec.order, name=name)
         except ArchitectureError as exc:
-            raise ArchitectureError(exc.message, loc) from None
+            raise ArchitectureError(exc.message, spec.where) from None
 
-    def _entry(self, axis: _Axis, entry, seq, i, structural) -> _Entry:
-        src = self.source
-        loc = where(seq, i, src)
-        if not isinstance(entry, dict):
-            raise ConfigError("a feedback entry is a mapping {signal, proportional, ...}", loc)
-        allowed = ["signal", "proportional", "integral", "integral_ratio", "derivative",
-                   "derivative_filter", "reference", "notches", "pi_ratio", "integral_leak"]
-        check_keys(entry, allowed, src)
-        weights = self._signal(require(entry, "signal", (str, dict), src), entry, "signal")
-        sig_name = entry["signal"] if isinstance(entry["signal"], str) else f"signal{i}"
-        label = f"{axis.name}/{'str' if structural else 'fb'}{i}/{sig_name}"
-        if structural:
-            ref = None
-            if "reference" in entry:
-                raise ConfigError("structural feedback has no reference (it regulates the mode to zero)",
-                                  where(entry, "reference", src))
-        else:
-            r = entry.get("reference", 0)
-            if r in (None, "none"):
-                ref = None
-            else:
-                if isinstance(r, bool) or not isinstance(r, int) or r < 0:
-                    raise ConfigError("reference is a derivative order 0, 1, 2 or none",
-                                      where(entry, "reference", src))
-                if axis.command_model is None:
-                    raise ArchitectureError("a reference needs a command model on the axis",
-                                            where(entry, "reference", src))
-                if r > axis.command_model.order:
-                    raise ConfigError(f"reference {r}: the command model gives derivatives up to "
-                                      f"{axis.command_model.order}", where(entry, "reference", src))
-                ref = r
+    def _entry(self, axis: "_Axis", e: FeedbackDefinition, i: int) -> "_Entry":
+        weights = self._signal(e.signal)
+        sig_name = e.signal.name if e.signal.name is not None else f"signal{i}"
+        label = f"{axis.name}/{'str' if e.structural else 'fb'}{i}/{sig_name}"
+        ref = None if e.structural else e.reference
+        if ref is not None:
+            if axis.command_model is None:
+                raise ArchitectureError("a reference needs a command model on the axis", e.at("reference"))
+            if ref > axis.command_model.order:
+                raise ArchitectureError(f"reference {ref}: the command model gives derivatives up to "
+                                        f"{axis.command_model.order}", e.at("reference"))
+        if e.proportional is None and e.integral is None and e.derivative is None:
+            raise ConfigError("a feedback entry needs a proportional, integral or derivative gain", e.where)
         paths = []
-        if "proportional" not in entry and "integral" not in entry and "derivative" not in entry:
-            raise ConfigError("a feedback entry needs a proportional, integral or derivative gain", loc)
         pgain = None
-        if "proportional" in entry:
-            g, s = self._gain_ref(entry, "proportional")
-            pgain = (g, s)
-            paths.append(("P", self._add_use(f"{label}/P", axis.name, g, s, structural,
-                                             where(entry, "proportional", src)), 1.0))
-        ratio_key = "pi_ratio" if structural else "integral_ratio"
-        if ratio_key in entry:
-            if pgain is None:
-                raise ConfigError(f"{ratio_key} needs a proportional gain", where(entry, ratio_key, src))
-            if "integral" in entry:
-                raise ConfigError(f"give either integral or {ratio_key}", where(entry, ratio_key, src))
-            ratio = self._ratio(entry, ratio_key, axis)
-            paths.append(("I", self._add_use(f"{label}/I", axis.name, pgain[0], pgain[1] * ratio, structural,
-                                             where(entry, ratio_key, src)), 1.0))
-        if "integral" in entry:
-            g, s = self._gain_ref(entry, "integral")
-            paths.append(("I", self._add_use(f"{label}/I", axis.name, g, s, structural,
-                                             where(entry, "integral", src)), 1.0))
-        if "derivative" in entry:
-            g, s = self._gain_ref(entry, "derivative")
-            tau = _num(entry, "derivative_filter", src, 0.01)
-            if not tau > 0:
-                raise ConfigError("derivative_filter must be > 0 s", where(entry, "derivative_filter", src))
-            paths.append(("D", self._add_use(f"{label}/D", axis.name, g, s, structural,
-                                             where(entry, "derivative", src)), tau))
-        leak = _num(entry, "integral_leak", src, 0.0)
-        if leak < 0:
-            raise ConfigError("integral_leak must be >= 0 rad/s", where(entry, "integral_leak", src))
-        paths = [(k, m, leak if k == "I" else tau) for k, m, tau in paths]
-        notches = _notches(entry.get("notches"), src, f"{label}/n")
-        return _Entry(label, weights, ref, notches, paths, structural, loc)
-
-    def _ratio(self, entry, key, axis) -> float:
-        value = entry[key]
-        if isinstance(value, str):
-            m = re.fullmatch(r"\s*crossover\s*/\s*([0-9.]+)\s*", value)
-            if not m:
-                raise ConfigError(f"{key} is a number or 'crossover/5'", where(entry, key, self.source))
-            if axis.crossover is None:
-                raise ConfigError(f"{key}: {value!r} needs the axis' crossover (rad/s)",
-                                  where(entry, key, self.source))
-            div = float(m.group(1))
-            return integral_ratio_for_crossover(axis.crossover) * 5.0 / div
-        return as_number(entry, key, self.source)
+        if e.proportional is not None:
+            pgain = self._gain_ref(e.proportional, e.at("proportional"))
+            paths.append(("P", self._add_use(f"{label}/P", axis.name, *pgain, e.structural, e.at("proportional"))))
+        ratio_key = "pi_ratio" if e.structural else "integral_ratio"
+        if e.integral_ratio is not None:
+            if pgain is None or e.integral is not None:
+                raise ConfigError(f"{ratio_key} needs a proportional gain and no integral gain", e.at(ratio_key))
+            paths.append(("I", self._add_use(f"{label}/I", axis.name, pgain[0], pgain[1] * e.integral_ratio,
+                                             e.structural, e.at(ratio_key))))
+        if e.integral is not None:
+            g, sc = self._gain_ref(e.integral, e.at("integral"))
+            paths.append(("I", self._add_use(f"{label}/I", axis.name, g, sc, e.structural, e.at("integral"))))
+        if e.derivative is not None:
+            g, sc = self._gain_ref(e.derivative, e.at("derivative"))
+            paths.append(("D", self._add_use(f"{label}/D", axis.name, g, sc, e.structural, e.at("derivative"))))
+        if not e.derivative_filter > 0 or e.integral_leak < 0:
+            raise ConfigError("derivative_filter must be > 0 s and integral_leak >= 0 rad/s", e.where)
+        # the filter parameter of each path: the integrator's leak (rad/s), the derivative's
+        # filter time constant (s)
+        paths = [(k, m, e.integral_leak if k == "I" else e.derivative_filter) for k, m in paths]
+        notches = [replace(n, name=f"{label}/n{j}") for j, n in enumerate(e.notches)]
+        return _Entry(label, weights, ref, notches, paths, e.structural, e.where)
 
     def _add_use(self, label, axis, gain, scale, structural, loc) -> int:
         self._uses.append(_Use(label, axis, gain, scale, structural=structural, where=loc))
         return len(self._uses) - 1
 
-    def _crossfeed(self, aname, cf, seq, i):
-        src = self.source
-        loc = where(seq, i, src)
-        if not isinstance(cf, dict):
-            raise ConfigError("a crossfeed is {to: axis, gain: number | gain name | fit, output}", loc)
-        check_keys(cf, ["to", "gain", "output", "range"], src)
-        to = require(cf, "to", str, src)
-        if to not in self._axes or to == aname:
-            raise ArchitectureError(f"crossfeed to unknown axis {to!r} (axes: {', '.join(self._axes)})",
-                                    where(cf, "to", src))
-        gspec = cf.get("gain", "fit")
-        if gspec == "fit":
-            out = require(cf, "output", str, src)
-            if out not in self.plant.outputs:
-                raise ArchitectureError(f"unknown plant signal {out!r}: not an output of plant "
-                                        f"{self.plant.name!r}", where(cf, "output", src))
-            rng = cf.get("range", [0.5, 5.0])
-            g, s = None, crossfeed_gain(self.plant, self._axes[aname].actuator_input,
-                                        self._axes[to].actuator_input, out, (float(rng[0]), float(rng[1])))
+    def _crossfeed(self, ax: AxisDefinition, cf):
+        if cf.to not in self._axes or cf.to == ax.name:
+            raise ArchitectureError(f"crossfeed to unknown axis {cf.to!r} (axes: {', '.join(self._axes)})", cf.where)
+        if self._axes[ax.name].inverse is None:
+            raise ArchitectureError("a crossfeed acts on the axis' feedforward: give the axis an inverse", cf.where)
+        if cf.gain is None:
+            out = self._output(cf.output, cf.where)
+            g, sc = None, crossfeed_gain(self.plant, ax.actuator_input, self._axes[cf.to].actuator_input, out,
+                                         cf.fit_range)
         else:
-            g, s = self._gain_ref(cf, "gain")
-        if self._axes[aname].inverse is None:
-            raise ArchitectureError("a crossfeed acts on the axis' feedforward: give the axis an inverse", loc)
-        self._uses.append(_Use(f"{aname}/cf/{to}", to, g, s, where=loc))
-        self._crossfeeds = getattr(self, "_crossfeeds", []) + [(aname, to, len(self._uses) - 1)]
+            g, sc = self._gain_ref(cf.gain, cf.where)
+        self._uses.append(_Use(f"{ax.name}/cf/{cf.to}", cf.to, g, sc, where=cf.where))
+        self._crossfeeds.append((ax.name, cf.to, len(self._uses) - 1))
 
-    def _parse_turbulence(self, spec, arch):
-        self._strains: list[str] = []
-        src = self.source
-        if not hasattr(self, "_crossfeeds"):
-            self._crossfeeds = []
+    def _turbulence(self, d: ArchitectureDefinition):
+        default = [o for o in self.plant.outputs if o.startswith("strain")]
+        spec = d.turbulence
         if spec is None:
-            self._strains = [o for o in self.plant.outputs if o.startswith("strain")]
+            self._strains = default
             return
-        if not isinstance(spec, dict):
-            raise ConfigError("turbulence is {provenance, strain, filters}", self._loc(arch, "turbulence"))
-        check_keys(spec, ["provenance", "strain", "filters"], src)
-        prov = require(spec, "provenance", str, src)
-        strains = spec.get("strain", [o for o in self.plant.outputs if o.startswith("strain")])
+        strains = list(spec.strain) if spec.strain is not None else default
         for j, s in enumerate(strains):
             if s not in self.plant.outputs:
                 raise ArchitectureError(f"unknown plant signal {s!r}: not an output of plant "
-                                        f"{self.plant.name!r}", where(strains, j, src))
-        self._strains = list(strains)
-        filters = spec.get("filters") or {}
-        for aname, f in filters.items():
+                                        f"{self.plant.name!r}", spec.field_where.get(f"strain.{j}", spec.where))
+        self._strains = strains
+        for aname, f in spec.filters.items():
+            loc = spec.field_where.get(f"filters.{aname}", spec.where)
             if aname not in self._axes:
-                raise ArchitectureError(f"turbulence filter for unknown axis {aname!r}", where(filters, aname, src))
-            check_keys(f, ["gain", "break_frequency"], src)
-            try:
-                self._axes[aname].turbulence = TurbulenceFilter(_num(f, "gain", src), _num(f, "break_frequency", src),
-                                                                prov, name=f"{aname}/ceti")
-            except ArchitectureError as exc:
-                raise ArchitectureError(exc.message, where(filters, aname, src)) from None
+                raise ArchitectureError(f"turbulence filter for unknown axis {aname!r}", loc)
+            self._axes[aname].turbulence = replace(f, name=f"{aname}/ceti")
 
     # ------------------------------------------------------------------ assembly
     def _build(self):
@@ -1229,13 +798,117 @@ class Architecture:
                            inputs=[self._ext_in[i]], outputs=names, units=dict(self.sigma.units),
                            name=f"{self.name} {kind} {axis}", metadata=meta)
 
-    # ------------------------------------------------------------------ loading
-    @classmethod
-    def from_design(cls, path) -> "Architecture":
-        """Build from a design YAML file (its ``plant:``, ``architecture:`` and ``gains:``)."""
-        from workbench.control.loops_export import load_design_plant_and_architecture
+    # ------------------------------------------------------------------ the designed controller
+    # (the formatting and the model algebra are in workbench.control.control_law; these methods
+    # only hand it the realised blocks, which are private to this class)
+    def control_law_signals(self) -> tuple[list[str], list[str]]:
+        """Inputs and outputs of :meth:`control_law`.
 
-        return load_design_plant_and_architecture(path)[1]
+        Returns
+        -------
+        (list of str, list of str)
+            Inputs ``<axis>/stick`` (in; axes with a command model) then ``y:<plant output>``
+            (every measured plant output a feedback entry uses, in file order); outputs
+            ``<axis>/ucmd`` (the command into the axis' actuator, the plant input's units).
+        """
+        sticks = [f"{a}/stick" for a, ax in self._axes.items() if ax.command_model is not None]
+        sensors = dict.fromkeys(o for ax in self._axes.values() for e in ax.entries for o in e.weights)
+        return sticks + [f"y:{o}" for o in sensors], [f"{a}/ucmd" for a in self._axes]
+
+    def controller_elements(self, gains=None) -> dict:
+        """Every realised element of the controller at free gains ``gains`` (default: initial),
+        JSON-ready: ``result.json``'s ``controller`` section.
+
+        Per axis (``axes``): stick, actuator input and response weights; the command model
+        (gain in response units per in, rad/s, s); the delay of the reference path (s, Pade
+        order); the inverse plant (``K``, ``T`` in s, and for a fit its output, range in rad/s
+        and cost); the feedforward and summed-feedback notches (rad/s, dampings, depth); every
+        feedback entry (signal weights, reference, notches, P / I / D values with the gain
+        names they follow, the PI ratio in rad/s); the crossfeeds leaving the axis (value,
+        source, the path they act on); the actuator (plant side). Top level: the nacelle loops,
+        the law's convention, what it leaves to the plant side, and its inputs and outputs.
+        """
+        free = self.initial_gains if gains is None else np.asarray(gains, dtype=float)
+        gamma, units = self.gamma(free), self.plant.units
+        cf_defs = [cf for d in self.definition.axes for cf in d.crossfeeds]   # the order of _crossfeeds
+        axes = {}
+        for d in self.definition.axes:
+            ax = self._axes[d.name]
+            act_u, resp_u = units.get(ax.actuator_input), cl.signal_units(ax.response, units)
+            fit = d.inverse.fit_output if d.inverse is not None else None
+            feedback = [cl.feedback_elements(e.label, fd, e.weights, e.reference, e.notches,
+                                             {k: (self._uses[m].gain, gamma[m], p) for k, m, p in e.paths},
+                                             cl.unit_ratio(act_u, cl.signal_units(e.weights, units)))
+                        for e, fd in zip(ax.entries, d.feedback)]
+            crossfeeds = [cl.crossfeed_elements(a, to, cf, self._uses[m].gain, gamma[m],
+                                                cl.unit_ratio(units.get(self._axes[to].actuator_input), act_u))
+                          for (a, to, m), cf in zip(self._crossfeeds, cf_defs) if a == d.name]
+            axes[d.name] = {
+                "stick": ax.stick, "actuator_input": ax.actuator_input,
+                "response": {k: float(v) for k, v in ax.response.items()}, "crossover_rad_s": ax.crossover,
+                "command_model": cl.command_model_elements(ax.command_model, resp_u),
+                "delay": cl.delay_elements(ax.delay),
+                "inverse": cl.inverse_elements(ax.inverse, d.inverse, units.get(fit) if fit else resp_u, act_u),
+                "feedforward_notches": [cl.notch_elements(n) for n in ax.ff_notches],
+                "feedback_notches": [cl.notch_elements(n) for n in ax.fb_notches],
+                "feedback": feedback, "crossfeeds": crossfeeds, "actuator": cl.actuator_elements(ax.actuator)}
+        inputs, outputs = self.control_law_signals()
+        return {"convention": cl.LAW_CONVENTION, "not_in_law": cl.NOT_IN_LAW,
+                "units": {"frequency": "rad/s", "time": "s", "gain": "actuator units per signal unit"},
+                "law_inputs": inputs, "law_outputs": outputs, "axes": axes,
+                "nacelles": [cl.nacelle_elements(n, i) for i, n in enumerate(self.definition.nacelles)]}
+
+    def control_law(self, gains=None, sample_rate: float | None = None) -> LinearModel:
+        """The control law at free gains ``gains`` (default: initial), continuous or discrete.
+
+        The controller with every gain closed, from each axis' stick and the measured plant
+        outputs to each axis' actuator command (:meth:`control_law_signals`); actuators, CETI
+        filters, test inputs and nacelle loops are plant side
+        (:mod:`workbench.control.control_law`). Closed around :attr:`plant` and the actuators it
+        gives :meth:`closed_loop`.
+
+        Parameters
+        ----------
+        gains : array_like, optional
+            Free gains.
+        sample_rate : float, optional
+            Hz: the Tustin discretisation, block by block, every notch prewarped at its own
+            frequency (rad/s) and the axis' other dynamic blocks at its crossover; the sample
+            time (s) and prewarp frequencies are in the metadata.
+
+        Returns
+        -------
+        LinearModel
+            States: the controller's (``<axis>/cm/*``, ``<axis>/ref/*``, ``<axis>/delay/*``,
+            notches, integrators), without those the law's signals do not reach.
+        """
+        free = self.initial_gains if gains is None else np.asarray(gains, dtype=float)
+        gamma = self.gamma(free)
+        gamma[list(self._beta.values())] = 0.0      # the law ends at the actuator command
+        inputs, outputs = self.control_law_signals()
+        units = {u: "in" for u in inputs if u.endswith("/stick")}
+        units.update({u: self.plant.units[u[2:]] for u in inputs if u[2:] in self.plant.units})
+        units.update({f"{a}/ucmd": self.plant.units[ax.actuator_input] for a, ax in self._axes.items()
+                      if ax.actuator_input in self.plant.units})
+        meta = {"design": self.name, "gains": self.gain_table.as_dict(free), "time_domain": "continuous",
+                "convention": cl.LAW_CONVENTION, "not_in_law": cl.NOT_IN_LAW}
+        controller, prewarp = self.controller, None
+        if sample_rate is not None:
+            notches = {n.name: n.frequency for ax in self._axes.values()
+                       for n in [*ax.ff_notches, *ax.fb_notches, *(m for e in ax.entries for m in e.notches)]}
+            axis_of = {b.name: b.name.split("/")[0] for b in self.blocks}
+            prewarp = {b.name: notches.get(b.name, getattr(self._axes.get(axis_of[b.name]), "crossover", None))
+                       for b in self.blocks if b.n_states}
+            blocks = cl.discretise_blocks(self.blocks, sample_rate, prewarp)
+            controller = _append_many(blocks, "controller").connect(
+                self.connections, inputs=controller.inputs, outputs=controller.outputs,
+                name=f"{self.name} controller (discrete)")
+        law = cl.close_gains(controller, {u.label: g for u, g in zip(self._uses, gamma)}, inputs, outputs,
+                             f"{self.name} control law", units, meta)
+        if prewarp is not None:
+            kept = {k: w for k, w in prewarp.items() if any(s.startswith(f"{k}/") for s in law.states)}
+            law = law.replace(metadata={**meta, **cl.discrete_metadata(sample_rate, kept)})
+        return law
 
 
 def _append_many(models: Sequence[LinearModel], name: str) -> LinearModel:

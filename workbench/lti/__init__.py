@@ -1,5 +1,6 @@
-"""Linear models: the named :class:`LinearModel`, fast frequency responses, the published LCTR2
-models and the structural-coupling tools of Chapter 5 of the dissertation."""
+"""Linear models: the named :class:`LinearModel`, fast frequency responses, model files in and out
+(generic state-space YAML, ``.mat``, ``.npz``), the published LCTR2 models and the
+structural-coupling tools of Chapter 5 of the dissertation."""
 from workbench.lti.frequency_response import FrequencyResponder, frequency_response
 from workbench.lti.linear_model import LinearModel
 
@@ -7,6 +8,9 @@ __all__ = ["LinearModel", "FrequencyResponder", "frequency_response"]
 from workbench.lti.published import list_models, load_model, models_dir  # noqa: E402
 
 __all__ += ["load_model", "list_models", "models_dir"]
+from workbench.lti.model_files import read_model, write_model  # noqa: E402
+
+__all__ += ["read_model", "write_model"]
 from workbench.lti.structural import (  # noqa: E402
     flex_factors,
     high_frequency_asymptote,

@@ -632,20 +632,12 @@ class LinearModel:
             raise ModelError(f"not a readable workbench model file ({exc})", str(path)) from None
 
     def to_mat(self, path) -> Path:
-        """Save for MATLAB (``scipy.io.savemat``): A, B, C, D and the names as cell arrays."""
-        import io
+        """Save for MATLAB, written atomically: A, B, C, D, the names and units as cell arrays
+        (the layout of :func:`workbench.lti.model_files.write_mat`, which this calls)."""
+        # model_files imports this module, so the one .mat writer is imported when used
+        from workbench.lti.model_files import write_mat
 
-        import scipy.io
-
-        from workbench.config import atomic_write
-
-        buf = io.BytesIO()
-        scipy.io.savemat(buf, {"A": self.A, "B": self.B, "C": self.C, "D": self.D,
-                               "StateName": np.array(self.states, dtype=object),
-                               "InputName": np.array(self.inputs, dtype=object),
-                               "OutputName": np.array(self.outputs, dtype=object),
-                               "Name": self.name})
-        return atomic_write(path, buf.getvalue())
+        return write_mat(self, path)
 
 
 def _control_name(name: str) -> str:

@@ -1,7 +1,9 @@
 """The dissertation's published linear LCTR2 models, loaded by name or from a file.
 
-Model files (``models/published/*.yaml``) hold stability and control derivatives as the
-dissertation prints them. Two structures are understood:
+:func:`load_model` takes a published name or any model file (``.yaml``, ``.yml``, ``.mat``,
+``.npz``: :mod:`workbench.lti.model_files`). Model files of the published models
+(``models/published/*.yaml``) hold stability and control derivatives as the dissertation
+prints them, in a file with a ``structure:`` key. The structures understood:
 
 ``lateral_directional`` (Eqn 5.32), states ``[v, p, r, phi]`` plus ``[eta_dot, eta]`` when the
 antisymmetric wing beam mode is present::
@@ -12,9 +14,8 @@ antisymmetric wing beam mode is present::
     phi_dot  = p + sin(theta0) r                      (as printed in Eqn 5.32)
     eta_ddot = eta_v v + eta_p p + eta_r r - 2 zeta omega eta_dot - omega^2 eta + eta_u u
 
-``state_space``: explicit matrices for a model of the user's own: ``states``, ``inputs``,
-``outputs`` (lists of names), ``A``, ``B``, ``C`` and optionally ``D`` (lists of rows), and an
-optional ``units`` mapping of signal name to unit.
+``state_space``: explicit matrices for a model of the user's own, the generic state-space YAML
+of :mod:`workbench.lti.model_files` (which needs no ``structure:`` key at all).
 
 ``heave`` (Eqns C.2-C.3), states ``[w, eta_dot, eta]`` (w positive down)::
 
@@ -38,6 +39,7 @@ import numpy as np
 from workbench.config import as_number, check_keys, load_yaml, require, where
 from workbench.errors import ConfigError, ModelError
 from workbench.lti.linear_model import LinearModel
+from workbench.lti.model_files import MODEL_SUFFIXES, read_model, state_space_from_document
 
 #: Gravitational acceleration of the LCTR2 model files, ft/s^2.
 G_FT_S2 = 32.17
@@ -48,7 +50,6 @@ _UNITS = {"v": "ft/s", "w": "ft/s", "p": "rad/s", "r": "rad/s", "phi": "rad", "e
           "dlat": "in", "dped": "in", "dcol": "in", "dlon": "in"}
 
 _KEYS = ["name", "description", "source", "structure", "model_structure", "units", "theta0",
-         "states", "inputs", "A", "B", "C", "D",
          "Y", "L", "N", "Z", "eta", "zeta", "omega", "Phi_p", "controls", "outputs",
          "flex_factors", "static_elastic_check"]
 
@@ -67,13 +68,15 @@ def list_models() -> list[str]:
 
 
 def load_model(name_or_path: str | os.PathLike) -> LinearModel:
-    """Load a linear model by published name, from a model YAML file, or from a ``.npz``.
+    """Load a linear model by published name or from a model file of any supported format.
 
     Parameters
     ----------
     name_or_path : str or path-like
-        ``"hover_latdir_multibody"``, ``"models/published/heave_multibody.yaml"`` or a file
-        written by :meth:`LinearModel.save`.
+        ``"hover_latdir_multibody"``, ``"models/published/heave_multibody.yaml"``, or a
+        ``.yaml`` / ``.yml`` (derivative or generic state-space), ``.mat`` or ``.npz`` file
+        (:func:`workbench.lti.model_files.read_model`). Matrices are in the file's units (the
+        published models: ft, s, rad, inches of stick).
 
     Returns
     -------
@@ -82,36 +85,69 @@ def load_model(name_or_path: str | os.PathLike) -> LinearModel:
     Raises
     ------
     ModelError
-        Unknown name (the message lists the known ones).
+        Unknown name (the message lists the known ones), unknown file type, or an
+        inconsistent ``.mat`` / ``.npz`` file.
     ConfigError
-        Malformed model file (file, line and field named).
+        Malformed model YAML (file, line and field named).
     """
     text = str(name_or_path)
     path = Path(text)
-    if path.suffix == ".npz":
-        return LinearModel.load(path)
-    if path.suffix in (".yaml", ".yml") or path.exists():
+    # any file with a suffix is a file (read_model names the suffixes it knows); a bare word is
+    # a published name, unless a file of that name exists
+    if path.suffix.lower() in MODEL_SUFFIXES or path.suffix and path.exists():
+        return read_model(path)
+    if path.is_file():
         return model_from_yaml(path)
     candidate = models_dir() / f"{text}.yaml"
     if not candidate.exists():
         raise ModelError(f"unknown model {text!r} (known: {', '.join(list_models())}; or give a "
-                         "path to a .yaml or .npz file)", str(models_dir()))
+                         f"path to a {', '.join(MODEL_SUFFIXES)} file)", str(models_dir()))
     return model_from_yaml(candidate)
 
 
 def model_from_yaml(path: str | os.PathLike) -> LinearModel:
-    """Build a :class:`LinearModel` from a derivative-form model file (see module docstring)."""
-    doc = load_yaml(path)
+    """Build a :class:`LinearModel` from a model file with a ``structure:`` key (see the module
+    docstring).
+
+    Parameters
+    ----------
+    path : path-like
+        The YAML file.
+
+    Raises
+    ------
+    ConfigError
+        Malformed file (file, line and field named).
+    """
+    return model_from_document(load_yaml(path), path)
+
+
+def model_from_document(doc, path: str | os.PathLike) -> LinearModel:
+    """Build a :class:`LinearModel` from a parsed model file with a ``structure:`` key.
+
+    Parameters
+    ----------
+    doc : mapping
+        The document as :func:`workbench.config.load_yaml` returns it.
+    path : path-like
+        The file it came from (default name, ``metadata["file"]``).
+
+    Raises
+    ------
+    ConfigError
+        Malformed document (file, line and field named).
+    """
     if not isinstance(doc, dict):
         raise ConfigError("a model file must be a mapping", str(path))
-    check_keys(doc, _KEYS)
     structure = require(doc, "structure", str)
-    if structure == "lateral_directional":
+    if structure == "state_space":      # the generic format checks its own keys (E, ...)
+        model = state_space_from_document(doc, path, extra_keys=("structure", "model_structure"))
+    elif structure == "lateral_directional":
+        check_keys(doc, _KEYS)
         model = _lateral_directional(doc)
     elif structure == "heave":
+        check_keys(doc, _KEYS)
         model = _heave(doc)
-    elif structure == "state_space":
-        model = _state_space(doc)
     else:
         raise ConfigError(f"unknown structure {structure!r} (lateral_directional, heave or state_space)",
                           where(doc, "structure"))
@@ -134,44 +170,6 @@ def _coefficients(doc, key: str, allowed: list[str]) -> dict[str, float]:
     block = require(doc, key, dict)
     check_keys(block, allowed)
     return {k: as_number(block, k) for k in block}
-
-
-def _matrix(doc, key: str, shape: tuple[int, int], meaning: str) -> np.ndarray:
-    rows = doc.get(key, [] if key == "D" else None)
-    if rows is None:
-        raise ConfigError(f"missing required matrix {key!r}", where(doc))
-    if key == "D" and rows == []:
-        return np.zeros(shape)
-    try:
-        M = np.array(rows, dtype=float).reshape(len(rows), -1) if len(rows) else np.zeros((0, shape[1]))
-    except (TypeError, ValueError):
-        raise ConfigError(f"matrix {key} must be a list of equal-length rows of numbers",
-                          where(doc, key)) from None
-    if M.shape != shape:
-        raise ConfigError(f"matrix {key} has shape {M.shape[0]}x{M.shape[1]}, expected "
-                          f"{shape[0]}x{shape[1]} ({meaning})", where(doc, key))
-    if not np.all(np.isfinite(M)):
-        raise ConfigError(f"matrix {key} has non-finite entries", where(doc, key))
-    return M
-
-
-def _state_space(doc) -> LinearModel:
-    names = {}
-    for key in ("states", "inputs", "outputs"):
-        value = require(doc, key, list)
-        if not all(isinstance(v, str) for v in value):
-            raise ConfigError(f"{key} must be a list of names", where(doc, key))
-        names[key] = list(value)
-    n, m, p = (len(names[k]) for k in ("states", "inputs", "outputs"))
-    A = _matrix(doc, "A", (n, n), "states x states")
-    B = _matrix(doc, "B", (n, m), "states x inputs")
-    C = _matrix(doc, "C", (p, n), "outputs x states")
-    D = _matrix(doc, "D", (p, m), "outputs x inputs")
-    units = doc.get("units") if isinstance(doc.get("units"), dict) and "length" not in doc.get("units", {}) else None
-    try:
-        return LinearModel(A, B, C, D, units=units, **names)
-    except ModelError as exc:
-        raise ConfigError(exc.message, where(doc)) from None
 
 
 def _lateral_directional(doc) -> LinearModel:

@@ -252,6 +252,27 @@ def stability_derivatives(model: LinearModel, controls: bool = True, grouped: bo
     return nested if grouped else flat
 
 
+def derivative_rows(model: LinearModel) -> tuple[str, ...]:
+    """The states whose equations :func:`stability_derivatives` accounts for.
+
+    Those are the rows it shows (a force letter, a structural-mode rate row) and the
+    displacement rows of the structural modes, which read exactly ``d(eta)/dt = eta_dot`` (so
+    leaving them out loses nothing). Any other row, such as an attitude's kinematics or a state
+    named unlike the LCTR2 models, is absent from the table: show ``A`` and ``B`` for it.
+
+    Parameters
+    ----------
+    model : LinearModel
+
+    Returns
+    -------
+    tuple of str
+        State names, in state order.
+    """
+    displacements = set(_mode_pairs(model).values())
+    return tuple(s for s in model.states if s in displacements or _row_prefix(model, s) is not None)
+
+
 def with_derivatives(model: LinearModel, values: Mapping[str, float], name: str | None = None
                      ) -> LinearModel:
     """A copy of ``model`` with some stability and control derivatives set, by name.

@@ -62,7 +62,7 @@ from typing import Any
 
 import numpy as np
 
-from workbench.config import atomic_write, where
+from workbench.config import atomic_write
 from workbench.errors import ConfigError, SpecError
 
 MANIFEST_FORMAT = "workbench-dmo"
@@ -133,39 +133,35 @@ def dmo_settings(design, steps: int | None = None, step_percent: float | None = 
         does nothing to it), or a bad number: one located line.
     """
     src = str(design.path)
-    section = design.dmo_section
+    section = design.file.dmo
     if section is None:
         raise ConfigError("the design has no dmo: section (e.g. dmo: {specs: [RmsAcG1.strain_beam], "
                           "step_percent: 10})", src)
-    names = section.get("specs")
-    if isinstance(names, str):
-        names = [names]
-    if not isinstance(names, list) or not names or not all(isinstance(n, str) for n in names):
-        raise ConfigError("dmo.specs must be a non-empty list of spec keys", where(section, "specs", src))
+    names = list(section.specs)
     for i, name in enumerate(names):
         if name not in design.spec_ids:
             raise SpecError(f"dmo.specs names {name!r}, which the design does not have (specs: "
-                            f"{', '.join(design.spec_ids)})", where(section["specs"], i, where(section, "specs", src)))
+                            f"{', '.join(design.spec_ids)})", section.at(f"specs.{i}"))
         kind = design.spec_types[design.spec_index(name)]
         if kind not in ("hard", "soft"):
             raise SpecError(f"dmo.specs names {name!r}, a {kind} spec: a design margin only acts on "
-                            "hard and soft specs", where(section["specs"], i, where(section, "specs", src)))
-    if len(set(names)) != len(names):
-        raise ConfigError("dmo.specs names a spec twice", where(section, "specs", src))
-    step = step_percent if step_percent is not None else section.get("step_percent", 10.0)
-    step = _number(step, "--step" if step_percent is not None else where(section, "step_percent", src),
+                            "hard and soft specs", section.at(f"specs.{i}"))
+    step = step_percent if step_percent is not None else (
+        section.step_percent if section.step_percent is not None else 10.0)
+    step = _number(step, "--step" if step_percent is not None else section.at("step_percent"),
                    "dmo.step_percent", positive=True)
-    start = start_percent if start_percent is not None else section.get("start_percent", 0.0)
-    start = _number(start, "--start" if start_percent is not None else where(section, "start_percent", src),
+    start = start_percent if start_percent is not None else (
+        section.start_percent if section.start_percent is not None else 0.0)
+    start = _number(start, "--start" if start_percent is not None else section.at("start_percent"),
                     "dmo.start_percent")
-    n = steps if steps is not None else section.get("steps", DEFAULT_STEPS)
+    n = steps if steps is not None else (section.steps if section.steps is not None else DEFAULT_STEPS)
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise ConfigError(f"dmo.steps must be a whole number >= 1, got {n!r}",
-                          "--steps" if steps is not None else where(section, "steps", src))
-    caps_raw = section.get("freeze_after")
+                          "--steps" if steps is not None else section.at("steps"))
+    caps_raw = section.freeze_after
     caps: dict[str, float] = {}
     if caps_raw is not None:
-        loc = where(section, "freeze_after", src)
+        loc = section.at("freeze_after")
         if isinstance(caps_raw, dict):
             for key, value in caps_raw.items():
                 if key not in names:

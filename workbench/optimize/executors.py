@@ -3,7 +3,7 @@ Dask distributed cluster.
 
 A *task* is a picklable mapping and a *task function* a module-level function of one task
 (``workbench.optimize.sweep.run_sweep_point``, ``workbench.optimize.dmo.run_dmo_step``); a
-worker rebuilds whatever it needs (the :class:`~workbench.optimize.design.Design`) from the
+worker rebuilds whatever it needs (the :class:`~workbench.design.Design`) from the
 YAML path the task names, so nothing live crosses a process boundary, only paths, numbers and
 the JSON-ready documents that come back.
 

@@ -15,6 +15,8 @@ Format (``format_version`` 1)::
       "stages": [ {"stage": "hard" | "soft" | "summed", "status": str, "iterations": int,
                    "evaluations": int, "wall_time_s": float, "worst_history": [float],
                    "constraint_history": [float | null], "reached_level1": bool}, ... ],
+      "controller": {...},                         # every realised element of the control law per
+                                                   # axis (Architecture.controller_elements)
       "success": bool, "message": str, "failing": {spec key: normalized},
       "timings": {"total_s": float, "setup_s": float, "optimize_s": float},
       "versions": {"workbench": str, "python": str, "numpy": str, "scipy": str,

@@ -17,7 +17,8 @@ from typing import Any, Sequence
 import numpy as np
 
 from workbench.errors import ConfigError
-from workbench.optimize.design import Design
+from workbench.design.design import Design, load_design
+from workbench.optimize.minimax import MinimaxOptions
 from workbench.optimize.result import versions, write_result
 from workbench.optimize.stages import MultiStageResult, optimize_stages
 
@@ -94,6 +95,27 @@ def _progress(quiet: bool):
                     console=Console(stderr=True), transient=False)
 
 
+def minimax_options(design: Design, max_iterations: int | None = None) -> MinimaxOptions:
+    """The optimiser's tuning: its defaults, the design file's ``optimizer:`` settings, then
+    ``max_iterations`` (``--max-iter``) if given.
+
+    Parameters
+    ----------
+    design : Design
+    max_iterations : int, optional
+
+    Returns
+    -------
+    MinimaxOptions
+    """
+    opts = MinimaxOptions()
+    for key, value in design.file.optimizer.values.items():
+        setattr(opts, key, type(getattr(opts, key))(value))
+    if max_iterations is not None:
+        opts.max_iterations = int(max_iterations)
+    return opts
+
+
 def optimize_design(design: Design, x0: np.ndarray | None = None, margins: Sequence[float] | None = None,
                     max_iterations: int | None = None, quiet: bool = True,
                     finite_difference: bool = False) -> MultiStageResult:
@@ -117,8 +139,11 @@ def optimize_design(design: Design, x0: np.ndarray | None = None, margins: Seque
     -------
     MultiStageResult
     """
+    if not design.specs:
+        raise ConfigError("missing required field 'specs': optimising needs a spec set "
+                          "(e.g. specs: {set: specs/acah_hover.yaml})", str(design.path))
     x0 = design.initial_gains if x0 is None else np.asarray(x0, float)
-    options = design.minimax_options(max_iterations)
+    options = minimax_options(design, max_iterations)
     progress = _progress(quiet)
     task = {}
 
@@ -142,9 +167,7 @@ def optimize_design(design: Design, x0: np.ndarray | None = None, margins: Seque
 def initial_point(design: Design, gains_file: str | Path | None = None) -> tuple[np.ndarray, str]:
     """Starting free gains and where they came from (``"yaml"``, ``"result"``, ``"heuristic"``)."""
     if gains_file is not None:
-        from workbench.control.loops_export import read_gains_file
-
-        return read_gains_file(gains_file, design.architecture), "result"
+        return design.gains_from_file(gains_file), "result"
     missing = list(design.architecture.gain_table.missing_initial)
     if missing:
         return heuristic_initial_gains(design, design.initial_gains, missing), "heuristic"
@@ -160,13 +183,16 @@ def result_document(design: Design, x: np.ndarray, result: MultiStageResult | No
     fixed = [n for n in gt.names if n not in gt.free and n not in gt.ties]
     doc = {
         "design": {"name": design.name, "file": str(design.path),
-                   "plant": str(design.document["plant"].get("model", design.document["plant"].get("aircraft", ""))),
+                   "plant": design.file.plant.label,
                    "axes": list(design.axes())},
         "gains": design.gains_dict(x),
         "all_gains": design.all_gains(x),
         "free_gains": list(design.gain_names),
         "fixed_gains": fixed,
         "tied_gains": {k: str(v) for k, v in gt.ties.items()},
+        # the law to implement: every realised element per axis (fitted inverses, crossfeeds,
+        # delays, notches, PID / structural PI gains); `design export-controller` writes it as models
+        "controller": design.architecture.controller_elements(x),
         "initial_gains": design.gains_dict(x_initial),
         "initial_gains_source": initial_source,
         "specs": design.spec_table(evaluation, margins),
@@ -185,7 +211,15 @@ def result_document(design: Design, x: np.ndarray, result: MultiStageResult | No
 
 def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | None = None,
                gains_file=None) -> tuple[Path, dict[str, Any]]:
-    """``design run``: optimise and write ``result.json`` (the CLI then renders the report).
+    """``design run``: load a design file, optimise and write ``result.json`` (the CLI then
+    renders the report).
+
+    Parameters
+    ----------
+    path : path-like
+        The design file.
+    out_dir, quiet, max_iterations, gains_file
+        See :func:`run`.
 
     Returns
     -------
@@ -193,7 +227,35 @@ def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | No
         The output folder and the result document.
     """
     t0 = time.perf_counter()
-    design = Design(path)
+    return run(load_design(path), out_dir, quiet, max_iterations, gains_file, started=t0)
+
+
+def run(design: Design, out_dir=None, quiet: bool = True, max_iterations: int | None = None,
+        gains_file=None, started: float | None = None) -> tuple[Path, dict[str, Any]]:
+    """Optimise a loaded design (hard -> soft -> summed) and write its ``result.json``.
+
+    Parameters
+    ----------
+    design : Design
+        From :func:`workbench.design.load_design`.
+    out_dir : path-like, optional
+        Result folder (default ``reports/<design name>/`` beside the design's repository).
+    quiet : bool
+        No progress display.
+    max_iterations : int, optional
+        Iteration limit per stage (default: the file's ``optimizer.max_iterations`` or 100).
+    gains_file : path-like, optional
+        Start from the gains of a ``result.json`` instead of the file's initial gains.
+    started : float, optional
+        ``time.perf_counter()`` when loading began (the timings' setup share).
+
+    Returns
+    -------
+    (Path, dict)
+        The output folder and the result document (written as ``result.json``; render it with
+        :func:`workbench.report.write_report`).
+    """
+    t0 = time.perf_counter() if started is None else started
     out = Path(out_dir) if out_dir is not None else default_output_dir(design)
     x_init, source = initial_point(design, gains_file)
     t1 = time.perf_counter()
@@ -209,7 +271,7 @@ def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | No
 def evaluate_design(path, gains_file=None) -> dict[str, Any]:
     """``design evaluate``: the result document at given gains, without optimising."""
     t0 = time.perf_counter()
-    design = Design(path)
+    design = load_design(path)
     x, source = initial_point(design, gains_file)
     doc = result_document(design, x, None, x, source, {})
     doc["timings"] = {"total_s": time.perf_counter() - t0}

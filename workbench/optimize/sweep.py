@@ -18,7 +18,7 @@ of ``sweep.csv`` whichever executor ran them). ``PATH`` is a dotted path into th
     the point's design file.
 
 Each point's design file is written to ``DIR/point_NNN/design.yaml`` (relative references made
-absolute) and the worker rebuilds its :class:`~workbench.optimize.design.Design` from that
+absolute) and the worker rebuilds its :class:`~workbench.design.Design` from that
 path. Outputs: ``DIR/point_NNN/result.json`` (as ``design run`` writes) and ``DIR/sweep.csv``
 (one row per point: ``point``, ``param:<PATH>``, ``success``, then the columns of
 :func:`design_row`), rewritten atomically as points finish.
@@ -35,7 +35,11 @@ import numpy as np
 import yaml
 
 from workbench.config import atomic_write, load_yaml, where
+from workbench.design.design import load_design
+from workbench.design.plant_source import MODEL_FILE_SUFFIXES, resolve_input_path
+from workbench.design.spec_sets import resolve_set_path
 from workbench.errors import ConfigError
+from workbench.lti.published import load_model
 
 #: Frequency range of the actuator RMS columns, rad/s (Table 6.1's actuator RMS, Eqn 6.8 form).
 ACTUATOR_RMS_RANGE = (0.1, 100.0)
@@ -57,14 +61,12 @@ def cached_design(path: str | Path):
     Workers call this: a worker that runs several steps or points of the same file builds its
     architecture and spec set once.
     """
-    from workbench.optimize.design import Design
-
     path = Path(path).resolve()
     key = (str(path), file_sha256(path))
     if key not in _DESIGNS:
         if len(_DESIGNS) >= 4:
             _DESIGNS.pop(next(iter(_DESIGNS)))
-        _DESIGNS[key] = Design(path)
+        _DESIGNS[key] = load_design(path)
     return _DESIGNS[key]
 
 
@@ -356,24 +358,19 @@ def point_design(design_path: str | Path, assignments: Sequence[tuple[str, Any]]
     ConfigError
         A path the design does not have (located in the design file).
     """
-    from workbench.specs.spec_set import resolve_set_path
-
     design_path = Path(design_path).resolve()
     source = str(design_path)
     located = load_yaml(design_path)
     doc = _plain(located)
     folder = Path(folder)
-    plant_model = str(doc.get("plant", {}).get("model", ""))
-    candidate = design_path.parent / plant_model
-    if plant_model.endswith((".yaml", ".yml", ".npz")) and candidate.exists():
-        doc["plant"]["model"] = str(candidate.resolve())
-    aircraft = doc.get("plant", {}).get("aircraft")
-    if isinstance(aircraft, str):
-        from workbench.control.loops_export import aircraft_base_dir
-
-        model = aircraft_base_dir(aircraft, design_path) / aircraft
-        if model.is_file():
-            doc["plant"]["aircraft"] = str(model.resolve())
+    # the design stage's one path rule, so the point's file names the same files from its folder
+    plant = doc.get("plant", {}) if isinstance(doc.get("plant"), dict) else {}
+    plant_model = str(plant.get("model", ""))
+    if plant_model.endswith(MODEL_FILE_SUFFIXES) and resolve_input_path(plant_model, design_path).is_file():
+        doc["plant"]["model"] = str(resolve_input_path(plant_model, design_path).resolve())
+    aircraft = plant.get("aircraft")
+    if isinstance(aircraft, str) and resolve_input_path(aircraft, design_path).is_file():
+        doc["plant"]["aircraft"] = str(resolve_input_path(aircraft, design_path).resolve())
     specs = doc.get("specs")
     if isinstance(specs, dict) and isinstance(specs.get("set"), str):
         try:
@@ -386,8 +383,6 @@ def point_design(design_path: str | Path, assignments: Sequence[tuple[str, Any]]
         if (path, value) not in perturbations:
             _assign(doc, located, path, value, source)
     if perturbations:
-        from workbench.lti.published import load_model
-
         plant = load_model(doc["plant"]["model"])
         for path, value in perturbations:
             plant = _perturb_plant(plant, path, value, where(located.get("plant"), "model", source))

@@ -3,7 +3,7 @@ its gains, the key figures of Tables 6.3-6.4, the spec windows and the DMO table
 
 A result directory holds ``result.json`` (format of :mod:`workbench.optimize.result`) and, for
 a DMO, ``dmo.csv``. The responses are not stored: the design YAML named in the result is loaded
-again (``workbench.optimize.design.Design``) and evaluated at the stored gains, so the figures
+again (``workbench.design.Design``) and evaluated at the stored gains, so the figures
 are exact at any frequency and never out of step with the code.
 
 Key figures (Tables 6.3-6.4 of the dissertation), per axis, all on exact analysis paths through
@@ -24,6 +24,11 @@ Key figures (Tables 6.3-6.4 of the dissertation), per axis, all on exact analysi
 The rigid-body and structural ranges and zone sizes come from the design's NicMgG1 / NicMgSt
 (or StbMgG1 / StbMgG2) specs when it has them; otherwise 0.1-12 and 10-40 rad/s, 6 dB/45 deg and
 8 dB/60 deg (the dissertation's Table 6.1 and the captions of Figs 6.51-6.52).
+
+Units of the stick -> response figures (:func:`axis_units`): the plant's units
+(``LinearModel.units``) of each axis's response signal and stick input, angles shown in degrees
+(rad -> deg, rad/s -> deg/s), other units as given; a plant without units is labelled by axis
+name (:func:`axis_rule_units`: deg/in, deg/s/in for yaw, ft/s/in for heave).
 """
 from __future__ import annotations
 
@@ -91,7 +96,10 @@ class DesignView:
     strain_axes : list of str
         Strain outputs with a turbulence path.
     steps : dict
-        ``axis -> (t, y, y_command)`` step responses (s; response units per inch), where available.
+        ``axis -> (t, y, y_command)`` step responses (s; the model's response units per unit step
+        of the stick), where available.
+    units : dict
+        ``axis -> AxisUnits``: how the stick -> response paths are shown (from the plant's units).
     ranges : dict
         ``axis -> AxisRanges``.
     key_figures : dict
@@ -114,6 +122,7 @@ class DesignView:
     responses: dict = field(default_factory=dict)
     strain_axes: list = field(default_factory=list)
     steps: dict = field(default_factory=dict)
+    units: dict = field(default_factory=dict)
     ranges: dict = field(default_factory=dict)
     key_figures: dict = field(default_factory=dict)
     spec_windows: list = field(default_factory=list)
@@ -214,14 +223,201 @@ def key_figures(analysis, axis: str, ranges: AxisRanges, available: set) -> dict
     return out
 
 
-def _stick_units(axis: str) -> tuple[float, str]:
-    """Scale and unit of the command response magnitude (Sec. 6.3.2: degrees for attitude,
-    deg/s for yaw rate, ft/s for vertical velocity, per inch of stick)."""
+@dataclass(frozen=True)
+class AxisUnits:
+    """How the report shows the stick -> response paths of one axis (command response, command
+    model, step response).
+
+    Attributes
+    ----------
+    scale : float
+        Shown value = ``scale`` x the value in the model's units (180/pi for a response in rad
+        per inch shown in deg/in; 1 for ft/s/in).
+    response : str
+        Shown unit of the response (``"deg"``, ``"deg/s"``, ``"ft/s"``).
+    input : str
+        Shown unit of the stick (``"in"``); a step response is the response to a step of one
+        such unit.
+    source : str
+        ``"model"`` when the plant's units gave the response or the stick unit, ``"axis rule"``
+        when both came from the axis name (a model without units).
+    """
+
+    scale: float
+    response: str
+    input: str
+    source: str = "axis rule"
+
+    @property
+    def label(self) -> str:
+        """Unit of the command response, response per input: ``"deg/in"``, ``"ft/s/in"``, and
+        ``"ft/s/(deg/s)"`` for an input unit with a ``/`` in it (so it cannot be misread)."""
+        per = f"({self.input})" if "/" in self.input else self.input
+        return f"{self.response}/{per}"
+
+
+def display_unit(unit: str) -> tuple[float, str]:
+    """The unit a report shows for a model unit, and the factor to it.
+
+    Angles are radians inside the workbench and degrees in reports (DESIGN.md, Conventions):
+    ``rad`` -> ``deg`` and ``rad/<anything>`` -> ``deg/<anything>`` (``rad/s`` -> ``deg/s``,
+    ``rad/s^2`` -> ``deg/s^2``), scale 180/pi. Every other unit (``ft/s``, ``in``, ``deg``, or
+    one the report does not know) is shown as given, scale 1.
+
+    Parameters
+    ----------
+    unit : str
+        Unit string of a signal, as in ``LinearModel.units``.
+
+    Returns
+    -------
+    scale : float
+        Shown value = ``scale`` x the value in ``unit``.
+    shown : str
+        The unit shown.
+    """
+    unit = unit.strip()
+    if unit == "rad" or unit.startswith("rad/"):
+        return 180.0 / math.pi, "deg" + unit[3:]
+    return 1.0, unit
+
+
+def axis_rule_units(axis: str) -> AxisUnits:
+    """Units of an axis's command response from its name alone, for a plant without units
+    (Sec. 6.3.2 of the dissertation, inches of stick): ft/s/in for heave (:data:`LOES_AXES`),
+    deg/s/in for yaw rate (:data:`RATE_AXES`), deg/in (attitude) otherwise; the response is
+    taken to be in ft/s or rad (/s), so the scale is 1 or 180/pi.
+
+    Parameters
+    ----------
+    axis : str
+        Axis name (``"roll"``, ``"yaw"``, ``"heave"``, ...).
+
+    Returns
+    -------
+    AxisUnits
+    """
     if axis in LOES_AXES:
-        return 1.0, "ft/s/in"
+        return AxisUnits(1.0, "ft/s", "in")
     if axis in RATE_AXES:
-        return 180.0 / math.pi, "deg/s/in"
-    return 180.0 / math.pi, "deg/in"
+        return AxisUnits(180.0 / math.pi, "deg/s", "in")
+    return AxisUnits(180.0 / math.pi, "deg", "in")
+
+
+def signal_unit(signal, units, signals=None) -> str | None:
+    """Unit of a response signal as an architecture section names it, from the plant's units.
+
+    Parameters
+    ----------
+    signal : str or mapping
+        A plant output name, the name of a derived signal of ``signals``, or an inline
+        combination ``{plant output: weight}`` (the ``response:`` field of an axis).
+    units : mapping of str to str
+        The plant's ``LinearModel.units``.
+    signals : mapping, optional
+        The architecture's ``signals:`` section (``name -> {combine: {output: weight}}`` or
+        ``{isolate: {left, right, cg, arm, symmetric}}``).
+
+    Returns
+    -------
+    str or None
+        The unit; for a combination the unit its terms share (None when they differ or one is
+        unknown: the weights then carry units the report cannot see); for an ``isolate``
+        signal (Eqn 6.6, a tip accelerometer minus the rigid-body part) the accelerometers'
+        unit. None when the plant gives no unit.
+    """
+    units = units or {}
+    if isinstance(signal, str):
+        if signal in units:
+            return str(units[signal])
+        definition = (signals or {}).get(signal)
+        if not isinstance(definition, dict):
+            return None
+        if isinstance(definition.get("combine"), dict):
+            return signal_unit(definition["combine"], units)
+        iso = definition.get("isolate")
+        if isinstance(iso, dict):
+            # the cg term is an angular acceleration times an arm: in the accelerometers' unit
+            names = [iso[k] for k in ("left", "right") if isinstance(iso.get(k), str)]
+            return signal_unit({n: 1.0 for n in names}, units) if names else None
+        return None
+    if isinstance(signal, dict) and signal:
+        found = {str(units[k]) if k in units else None for k in signal}
+        return found.pop() if len(found) == 1 else None
+    return None
+
+
+def axis_units(axis: str, units=None, response=None, stick: str | None = None, signals=None) -> AxisUnits:
+    """Units of an axis's command response from the plant's units of its response signal and
+    stick input, shown as :func:`display_unit` says (rad -> deg, rad/s -> deg/s, others as
+    given).
+
+    The stick is the axis's pilot input (``stick:`` of the axis); the committed designs name it
+    after the plant input it drives, whose unit the plant gives (``dlat: in``). A part the
+    plant has no unit for comes from :func:`axis_rule_units` (a response in ft/s or rad (/s),
+    inches of stick), so a model without units is labelled exactly as before.
+
+    Parameters
+    ----------
+    axis : str
+        Axis name (for the fallback rule).
+    units : mapping of str to str, optional
+        The plant's ``LinearModel.units``.
+    response : str or mapping, optional
+        The axis's response signal (see :func:`signal_unit`).
+    stick : str, optional
+        The axis's stick input name.
+    signals : mapping, optional
+        The architecture's ``signals:`` section.
+
+    Returns
+    -------
+    AxisUnits
+        ``scale`` = response scale / stick scale (a stick in rad shown per deg).
+    """
+    rule = axis_rule_units(axis)
+    units = units or {}
+    resp = signal_unit(response, units, signals) if response is not None else None
+    inp = units.get(stick) if stick is not None else None
+    if resp is None and inp is None:
+        return rule
+    r_scale, r_unit = display_unit(resp) if resp is not None else (rule.scale, rule.response)
+    i_scale, i_unit = display_unit(str(inp)) if inp is not None else (1.0, rule.input)
+    return AxisUnits(r_scale / i_scale, r_unit, i_unit, "model")
+
+
+def design_axis_units(design, axes) -> dict[str, AxisUnits]:
+    """:class:`AxisUnits` of every axis of a design.
+
+    The response and stick of each axis come from the architecture's typed definition
+    (``design.architecture.definition``: each axis' ``stick`` and ``response``, the derived
+    signals' weights), the units from the design's plant (``design.plant.units``).
+
+    Parameters
+    ----------
+    design : object
+        A loaded design (``.plant`` a LinearModel, ``.architecture.definition`` an
+        ArchitectureDefinition; either may be absent, giving the per-axis rule).
+    axes : sequence of str
+
+    Returns
+    -------
+    dict
+        ``axis -> AxisUnits``.
+    """
+    units = dict(getattr(getattr(design, "plant", None), "units", None) or {})
+    definition = getattr(getattr(design, "architecture", None), "definition", None)
+    by_name = {a.name: a for a in getattr(definition, "axes", ())}
+    signals = {s.name: {"combine": dict(s.weights)} for s in getattr(definition, "signals", ())}
+    out = {}
+    for axis in axes:
+        ax = by_name.get(axis)
+        if ax is None:
+            out[axis] = axis_units(axis, units)
+            continue
+        response = ax.response.name if ax.response.name is not None else dict(ax.response.weights)
+        out[axis] = axis_units(axis, units, response, ax.stick, signals)
+    return out
 
 
 def collect(directory, label: str | None = None, load_design=None) -> DesignView:
@@ -234,7 +430,7 @@ def collect(directory, label: str | None = None, load_design=None) -> DesignView
     label : str, optional
         Legend name (default: the design name).
     load_design : callable, optional
-        ``path -> design`` (default ``workbench.optimize.design.Design``); a design has
+        ``path -> design`` (default :func:`workbench.design.load_design`); a design has
         ``.plant``, ``.architecture``, ``.specs``, ``.gain_names``, ``.analysis(free gains)``
         and ``.evaluate(free gains)`` (an Evaluation with ``.results`` in the order of
         ``.specs``).
@@ -267,9 +463,7 @@ def collect(directory, label: str | None = None, load_design=None) -> DesignView
                              "the responses from it (restore it or re-run `design run`)",
                              str(directory / "result.json"))
     if load_design is None:
-        from workbench.optimize.design import Design
-
-        load_design = getattr(Design, "load", Design)
+        from workbench.design.design import load_design
     design = load_design(design_file)
     gains = {k: float(v) for k, v in result.get("gains", {}).items()}
     missing = [n for n in design.gain_names if n not in gains]
@@ -280,7 +474,9 @@ def collect(directory, label: str | None = None, load_design=None) -> DesignView
     analysis = design_analysis(design, gains)
     view.axes = list(analysis.axes())
     specs = list(getattr(design, "specs", []) or [])
-    view.architecture_text = _architecture_text(design_file)
+    architecture = _architecture_section(design_file)
+    view.architecture_text = _architecture_text(architecture)
+    view.units = design_axis_units(design, view.axes)
     plant = getattr(design, "plant", None)
     eig = list(np.linalg.eigvals(plant.A)) if getattr(plant, "n_states", 0) else []
     eig += list(np.linalg.eigvals(analysis.closed_loop_matrix()[0]))
@@ -344,17 +540,24 @@ def spec_results(design, gains: dict) -> list:
     return list(ev)
 
 
-def _architecture_text(design_file) -> str:
-    import yaml
-
+def _architecture_section(design_file) -> dict:
+    """The design file's ``architecture:`` section ({} when the file cannot be read again)."""
     from workbench.config import load_yaml
 
     try:
         doc = load_yaml(design_file)
     except WorkbenchError:
-        return ""
+        return {}
     arch = doc.get("architecture") if isinstance(doc, dict) else None
-    return yaml.safe_dump(_plain(arch), sort_keys=False, default_flow_style=None) if arch else ""
+    return arch if isinstance(arch, dict) else {}
+
+
+def _architecture_text(architecture: dict) -> str:
+    import yaml
+
+    if not architecture:
+        return ""
+    return yaml.safe_dump(_plain(architecture), sort_keys=False, default_flow_style=None)
 
 
 def _plain(obj):
@@ -385,8 +588,9 @@ def _step(design, analysis, axis):
     with its equivalent delay (the architecture's Pade form), simulated on the command path's
     state-space model: ``architecture.loop_model("command", axis, gains)`` (input the stick,
     outputs the response and the command model, the layout ``design loops`` exports). Returns
-    ``(t, y, y_command)`` (s, response units per inch of stick; ``y_command`` None when the path
-    has no command-model output) or None when the architecture has no such model."""
+    ``(t, y, y_command)`` (s, the model's response units per unit of the stick; ``y_command``
+    None when the path has no command-model output) or None when the architecture has no such
+    model."""
     from workbench.report.plots import simulate_step
 
     arch = getattr(design, "architecture", None)

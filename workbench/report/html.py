@@ -27,7 +27,7 @@ import numpy as np
 from workbench.config import atomic_write
 from workbench.errors import WorkbenchError
 from workbench.report import plots as P
-from workbench.report.data import RMS_RANGE, DesignView, _stick_units, collect
+from workbench.report.data import RMS_RANGE, DesignView, axis_rule_units, collect
 
 SPEC_TYPE_ORDER = ("hard", "soft", "summed", "check")
 #: Figures whose SVG exceeds this many bytes are inlined as PNG instead.
@@ -185,13 +185,20 @@ def _figure(fig, kind: str, caption: str, axis: str = "", labels: Sequence[str] 
     return (f'<figure class="plot" {attrs}>{body}<figcaption>{_html.escape(caption)}</figcaption></figure>')
 
 
-def _curves(views, colors, kind, axis, linestyle="-", suffix=""):
+def _curves(views, colors, kind, axis, linestyle="-", suffix="", scales=None):
+    """One Curve per view that has the path; ``scales`` (one per view) turns each design's
+    response into the units shown (designs on different plants may carry different units)."""
     out = []
-    for v, c in zip(views, colors):
+    for i, (v, c) in enumerate(zip(views, colors)):
         val = v.responses.get((kind, axis))
         if val is not None:
-            out.append(P.Curve(v.label + suffix, v.w, val, c, linestyle))
+            out.append(P.Curve(v.label + suffix, v.w, val if scales is None else scales[i] * val, c, linestyle))
     return out
+
+
+def _joined(names) -> str:
+    """Distinct unit names in first-seen order, ", "-joined (one name when the designs agree)."""
+    return ", ".join(dict.fromkeys(names))
 
 
 def _same_response(a: "P.Curve", b: "P.Curve") -> bool:
@@ -224,31 +231,36 @@ def _axis_figures(views, colors, axis) -> list[str]:
             figs.append(_figure(P.nichols(broken + nostruct, zones, w_range, f"{axis}: Nichols, {name}"),
                                 "nichols", f"{axis}: Nichols chart, {name} {w_range[0]:g}–{w_range[1]:g} rad/s, "
                                 f"{zone[2]} exclusion zone {zone[0]:g} dB / {zone[1]:g}°", axis, labels))
-    scale, unit = _stick_units(axis)
-    command = _curves(present, col, "command", axis)
+    # each design in its own plant's units (DesignView.units; the axis-name rule for a view
+    # made without them), so the figures overlay values already scaled
+    units = [v.units.get(axis) or axis_rule_units(axis) for v in present]
+    scales = [u.scale for u in units]
+    unit = _joined(u.label for u in units)
+    command = _curves(present, col, "command", axis, scales=scales)
     if command:
-        models = _curves(present, col, "command_model", axis, suffix=": command model")
+        models = _curves(present, col, "command_model", axis, suffix=": command model", scales=scales)
         same = len(models) > 0 and all(_same_response(m, models[0]) for m in models)
         if same:
             models = [P.Curve("Command model", models[0].w, models[0].value, "black", "--")]
         figs.append(_figure(P.command_response(command, models, f"{axis}: closed-loop response to stick",
-                                               magnitude_unit=unit, scale=scale, w_range=(0.1, 100.0)),
+                                               magnitude_unit=unit, scale=1.0, w_range=(0.1, 100.0)),
                             "command", f"{axis}: closed-loop response against the command model (with its "
                             "equivalent delay)", axis, labels))
     traces, cmds = [], []
-    for v, c in zip(present, col):
+    for v, c, u in zip(present, col, units):
         st = v.steps.get(axis)
         if st is None:
             continue
         t, y, yc = st
-        traces.append(P.TimeTrace(v.label, t, scale * y, c))
+        traces.append(P.TimeTrace(v.label, t, u.scale * y, c))
         if yc is not None:
-            cmds.append(P.TimeTrace(v.label + ": command model", t, scale * yc, c))
+            cmds.append(P.TimeTrace(v.label + ": command model", t, u.scale * yc, c))
     if traces:
         if cmds and all(c.y.shape == cmds[0].y.shape and np.allclose(c.y, cmds[0].y) for c in cmds):
             cmds = [P.TimeTrace("Command model", cmds[0].t, cmds[0].y, "black", "--")]
-        ylabel = f"Response to a 1-in step ({unit.rsplit('/in', 1)[0]})"
-        figs.append(_figure(P.step_responses(traces, cmds, f"{axis}: response to a 1-in stick step", ylabel),
+        step = _joined(u.input for u in units)
+        ylabel = f"Response to a 1-{step} step ({_joined(u.response for u in units)})"
+        figs.append(_figure(P.step_responses(traces, cmds, f"{axis}: response to a 1-{step} stick step", ylabel),
                             "step", f"{axis}: closed-loop step response with the command model", axis, labels))
     dist = _curves(present, col, "disturbance", axis)
     if dist:

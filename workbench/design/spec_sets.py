@@ -26,14 +26,13 @@ that axis) or ``Name`` (every instance); values are parameters, plus ``type``. E
 frequency range with min >= max, an override that matches nothing) is a :class:`SpecError`
 naming the file, line and field.
 
-Run ``python -m workbench.specs.spec_set FILE [--axes roll,yaw]`` to list a set (exit 2 on a
-bad one).
+``design specs --set FILE [--axes roll,yaw]`` checks and lists a set (exit 2 on a bad one).
 """
 from __future__ import annotations
 
 import os
-import sys
 from pathlib import Path
+from dataclasses import dataclass, field
 from typing import Any, Iterable, Mapping
 
 from workbench.config import YamlMap, check_keys, load_yaml, where
@@ -208,10 +207,10 @@ def load_spec_set(path_or_section: Any, axes: Iterable[str] | None = None,
 
     Parameters
     ----------
-    path_or_section : path-like or mapping
+    path_or_section : path-like, mapping or SpecSetReference
         A spec-set YAML file, or a section ``{set: ..., override: ..., add: ..., remove: ...}``
         (a located mapping from :func:`workbench.config.load_yaml` resolves ``set`` relative to
-        its own file).
+        its own file), or the section already read (:func:`read_specs_section`).
     axes : iterable of str, optional
         The design's axes (entries with ``axes:`` are kept only for these).
     overrides : mapping, optional
@@ -231,7 +230,58 @@ def load_spec_set(path_or_section: Any, axes: Iterable[str] | None = None,
     if isinstance(path_or_section, (str, os.PathLike)):
         specs = load_spec_file(resolve_set_path(str(path_or_section), relative_to), axes)
         return apply_overrides(specs, overrides)
-    section = path_or_section
+    reference = path_or_section if isinstance(path_or_section, SpecSetReference) else \
+        read_specs_section(path_or_section, relative_to)
+    return build_spec_set(reference, axes, overrides)
+
+
+@dataclass(frozen=True)
+class SpecSetReference:
+    """A design file's ``specs:`` section, read and checked (the spec-set file found).
+
+    Parameters
+    ----------
+    set_file : Path, optional
+        The spec-set file (resolved by :func:`resolve_set_path`).
+    add : tuple of mapping
+        Spec entries added (located YAML; read into Spec objects with the design's axes).
+    remove : tuple of str
+        ``Name.axis`` or ``Name`` of specs removed.
+    override : mapping
+        ``{Name.axis[.variant] or Name: {parameter: value}}``.
+    where : str
+        Location of the section; ``add_list``/``remove_list`` the located lists (messages).
+    """
+
+    set_file: Path | None = None
+    add: tuple = ()
+    remove: tuple[str, ...] = ()
+    override: Mapping[str, Any] = field(default_factory=dict)
+    where: str = "<specs section>"
+    add_list: Any = None
+    remove_list: Any = None
+    override_where: str = "<specs section>"
+
+
+def read_specs_section(section: Any, relative_to: str | os.PathLike | None = None) -> SpecSetReference:
+    """Check a design file's ``specs:`` section and find its spec-set file.
+
+    Parameters
+    ----------
+    section : mapping
+        ``{set, override, add, remove}`` as :func:`workbench.config.load_yaml` read it.
+    relative_to : path-like, optional
+        Where a relative ``set`` is resolved (default: the section's own file).
+
+    Returns
+    -------
+    SpecSetReference
+
+    Raises
+    ------
+    SpecError
+        Located: an unknown field, a set file that does not exist, a malformed list.
+    """
     ctx = where(section, None, "<specs section>")
     if not isinstance(section, dict):
         raise SpecError("the specs section must be a mapping with 'set' (and optional 'override')", ctx)
@@ -239,7 +289,7 @@ def load_spec_set(path_or_section: Any, axes: Iterable[str] | None = None,
     base = relative_to
     if base is None and isinstance(section, YamlMap) and section.source not in ("<string>", ""):
         base = section.source
-    specs: list[Spec] = []
+    path = None
     if "set" in section:
         if not isinstance(section["set"], str):
             raise SpecError("'set' must be the path of a spec-set file", where(section, "set", ctx))
@@ -247,27 +297,56 @@ def load_spec_set(path_or_section: Any, axes: Iterable[str] | None = None,
         if not path.is_file():
             raise SpecError(f"spec set file {section['set']!r} not found (looked relative to the design "
                             f"file, its parents and {repo_root()})", where(section, "set", ctx))
-        specs = load_spec_file(path, axes)
-    if "add" in section:
-        seq = section["add"]
-        if not isinstance(seq, list):
-            raise SpecError("'add' must be a list of spec entries", where(section, "add", ctx))
-        axes_set = None if axes is None else set(axes)
-        for i, entry in enumerate(seq):
-            specs.extend(_entry_specs(entry, i, seq, axes_set))
-    if "remove" in section:
-        seq = section["remove"]
-        if not isinstance(seq, list):
-            raise SpecError("'remove' must be a list of Name.axis", where(section, "remove", ctx))
-        for i, key in enumerate(seq):
-            keep = [s for s in specs if s.id != key and s.name != key]
-            if len(keep) == len(specs):
-                raise SpecError(f"remove {key!r} matches no spec of the set", where(seq, i, ctx))
-            specs = keep
-    if not specs:
+    add = section.get("add", [])
+    if not isinstance(add, list):
+        raise SpecError("'add' must be a list of spec entries", where(section, "add", ctx))
+    remove = section.get("remove", [])
+    if not isinstance(remove, list) or not all(isinstance(k, str) for k in remove):
+        raise SpecError("'remove' must be a list of Name.axis", where(section, "remove", ctx))
+    override = section.get("override") or {}
+    if not isinstance(override, dict):
+        raise SpecError("'override' must be a mapping of Name.axis -> {parameter: value}", where(section, "override", ctx))
+    if path is None and not add:
         raise SpecError("the specs section defines no specs (give 'set' or 'add')", ctx)
+    return SpecSetReference(path, tuple(add), tuple(remove), override, ctx, add, remove,
+                            where(section, "override", ctx))
+
+
+def build_spec_set(reference: SpecSetReference, axes: Iterable[str] | None = None,
+                   overrides: Mapping[str, Any] | None = None) -> list[Spec]:
+    """The specs a :class:`SpecSetReference` names, for a design's axes.
+
+    Parameters
+    ----------
+    reference : SpecSetReference
+    axes : iterable of str, optional
+        The design's axes (entries with ``axes:`` are kept only for these).
+    overrides : mapping, optional
+        Further overrides applied last.
+
+    Returns
+    -------
+    list of Spec
+
+    Raises
+    ------
+    SpecError
+        Located: an unknown spec or parameter, a removal or override that matches nothing.
+    """
+    specs: list[Spec] = load_spec_file(reference.set_file, axes) if reference.set_file is not None else []
+    axes_set = None if axes is None else set(axes)
+    for i, entry in enumerate(reference.add):
+        specs.extend(_entry_specs(entry, i, reference.add_list if reference.add_list is not None else
+                                  list(reference.add), axes_set))
+    for i, key in enumerate(reference.remove):
+        keep = [s for s in specs if s.id != key and s.name != key]
+        if len(keep) == len(specs):
+            raise SpecError(f"remove {key!r} matches no spec of the set", where(reference.remove_list, i, reference.where))
+        specs = keep
+    if not specs:
+        raise SpecError("the specs section defines no specs (give 'set' or 'add')", reference.where)
     _check_unique(specs)
-    apply_overrides(specs, section.get("override"), where(section, "override", ctx))
+    apply_overrides(specs, reference.override or None, reference.override_where)
     return apply_overrides(specs, overrides)
 
 
@@ -280,29 +359,28 @@ def describe(specs: list[Spec]) -> str:
     return "\n".join(lines)
 
 
-def main(argv=None) -> int:
-    """``python -m workbench.specs.spec_set FILE [--axes a,b]``: list a spec set; exit 2 on error."""
-    import argparse
+def describe_set_file(path, axes=None) -> str:
+    """Check a spec-set file, or a design file's ``specs:`` section, and describe its specs
+    (``design specs --set FILE``).
 
-    parser = argparse.ArgumentParser(prog="python -m workbench.specs.spec_set",
-                                     description="List (and validate) a spec set.")
-    parser.add_argument("file")
-    parser.add_argument("--axes", default=None, help="comma-separated design axes")
-    args = parser.parse_args(argv)
-    try:
-        path = Path(args.file)
-        doc = load_yaml(path)
-        axes = args.axes.split(",") if args.axes else None
-        if isinstance(doc, dict) and "specs" in doc and isinstance(doc["specs"], dict):
-            specs = load_spec_set(doc["specs"], axes=axes)       # a design file
-        else:
-            specs = load_spec_set(path, axes=axes)
-    except WorkbenchError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    print(describe(specs))
-    return 0
+    Parameters
+    ----------
+    path : path-like
+        A spec-set file, or a design file (its ``specs:`` section is read).
+    axes : sequence of str, optional
+        The design axes entries with ``axes:`` are filtered to.
 
+    Returns
+    -------
+    str
+        One line per spec (:func:`describe`).
 
-if __name__ == "__main__":
-    sys.exit(main())
+    Raises
+    ------
+    SpecError, ConfigError
+        One located line.
+    """
+    doc = load_yaml(path)
+    if isinstance(doc, dict) and isinstance(doc.get("specs"), dict):
+        return describe(load_spec_set(doc["specs"], axes=axes))       # a design file
+    return describe(load_spec_set(Path(path), axes=axes))

@@ -1,13 +1,15 @@
 """A design: plant + architecture + specification set + optimiser settings, from one YAML file.
 
-:class:`Design` is what ``design run``, ``design evaluate``, ``design dmo`` and the report share.
-It reads the design file once, builds the architecture (``workbench.control``) and the spec set
-(``workbench.specs``) and evaluates every spec's normalized value and exact gradient at a
-free-gain vector, caching the last evaluations (the optimiser's line search and its gradient
-step ask for the same point twice).
+:class:`Design` is what ``design run``, ``design evaluate``, ``design dmo`` and the report share
+(:func:`load_design` is the one way to make one from a file). It builds the plant from the
+file's typed :class:`~workbench.design.design_file.DesignFile`, the architecture
+(``workbench.control``) and the spec set (``workbench.specs``), and evaluates every spec's
+normalized value and exact gradient at a free-gain vector, caching the last evaluations (the
+optimiser's line search and its gradient step ask for the same point twice).
 """
 from __future__ import annotations
 
+import json
 import time
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -16,13 +18,11 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from workbench.config import check_keys, load_yaml, require, where
+from workbench.control.architecture import Architecture
+from workbench.control.gains import gain_table
+from workbench.design.design_file import DesignFile, read_design_file
+from workbench.design.spec_sets import load_spec_set
 from workbench.errors import ConfigError, SpecError
-from workbench.optimize.minimax import MinimaxOptions
-
-_OPTIMIZER_KEYS = ("max_iterations", "ftol", "xtol", "trust_radius", "constraint_push",
-                   "max_rejections", "initial_gains", "gradient")
-_DMO_KEYS = ("specs", "step_percent", "start_percent", "steps", "freeze_after")
 
 
 @dataclass
@@ -50,17 +50,39 @@ class Evaluation:
     seconds: float
 
 
-class Design:
-    """A design file made live.
+def load_design(path, spec_overrides=None) -> "Design":
+    """Read a design file and build its plant, architecture and spec set.
 
     Parameters
     ----------
     path : path-like
         The design YAML (sections ``name``, ``plant``, ``architecture``, ``gains``, ``specs``,
-        optional ``optimizer`` and ``dmo``).
+        optional ``optimizer`` and ``dmo``; :mod:`workbench.design.design_file`).
     spec_overrides : mapping, optional
         Extra spec overrides applied after the file's own (``{"RmsAcG1.strain_beam":
         {"level12": 0.01}}``), as a DMO step does.
+
+    Returns
+    -------
+    Design
+
+    Raises
+    ------
+    ConfigError, SpecError, ArchitectureError, ModelError
+        One located line naming the file, field and problem.
+    """
+    return Design(read_design_file(path), spec_overrides)
+
+
+class Design:
+    """A design file made live: plant, architecture and spec set, evaluated at gain vectors.
+
+    Parameters
+    ----------
+    file : DesignFile
+        The design file, read (:func:`load_design` reads and builds in one call).
+    spec_overrides : mapping, optional
+        Extra spec overrides applied after the file's own, as a DMO step does.
 
     Raises
     ------
@@ -68,33 +90,20 @@ class Design:
         One located line naming the file, field and problem.
     """
 
-    def __init__(self, path, spec_overrides=None):
-        from workbench.control.loops_export import load_design_plant_and_architecture
-        from workbench.specs.spec_set import load_spec_set
-
+    def __init__(self, file: DesignFile, spec_overrides=None):
         t0 = time.perf_counter()
-        self.path = Path(path).resolve()
-        src = str(path)
-        doc = load_yaml(path)
-        if not isinstance(doc, dict):
-            raise ConfigError("a design file is a mapping with plant, architecture, gains and specs", src)
-        for section in ("plant", "architecture", "gains", "specs"):
-            require(doc, section, dict, src)
-        self.document = doc
-        self.name = str(doc.get("name", self.path.stem))
-        self.plant, self.architecture = load_design_plant_and_architecture(path)
-        self.specs = load_spec_set(doc["specs"], axes=self.architecture.axes(), overrides=spec_overrides)
+        self.file = file
+        self.path = file.path
+        self.name = file.name
+        src = str(file.path)
+        self.plant = file.plant.load()
+        self.architecture = Architecture(self.plant, file.architecture, gain_table(file.gains), name=file.name,
+                                         source=src)
+        self.specs = ([] if file.specs is None else
+                      load_spec_set(file.specs, axes=self.architecture.axes(), overrides=spec_overrides))
+        self._check_strain_specs()
         self.spec_ids = [s.id for s in self.specs]
         self.spec_types = [s.type for s in self.specs]
-        self.optimizer_section = doc.get("optimizer") or {}
-        if not isinstance(self.optimizer_section, dict):
-            raise ConfigError("optimizer must be a mapping", where(doc, "optimizer", src))
-        check_keys(self.optimizer_section, _OPTIMIZER_KEYS, src)
-        self.dmo_section = doc.get("dmo")
-        if self.dmo_section is not None:
-            if not isinstance(self.dmo_section, dict):
-                raise ConfigError("dmo must be a mapping", where(doc, "dmo", src))
-            check_keys(self.dmo_section, _DMO_KEYS, src)
         bounds = self.architecture.gain_bounds
         self.lower, self.upper = bounds[:, 0].copy(), bounds[:, 1].copy()
         for k, name in enumerate(self.gain_names):
@@ -103,6 +112,21 @@ class Design:
                                   self.architecture.gain_table.where.get(name, src))
         self._cache: OrderedDict = OrderedDict()
         self.setup_seconds = time.perf_counter() - t0
+
+    def _check_strain_specs(self) -> None:
+        """A structural-strain spec needs a strain output the architecture analyses: a rigid
+        plant has none, and its design should drop the spec rather than fail at evaluation."""
+        strains = self.architecture.strain_outputs
+        for spec in self.specs:
+            if spec.params.get("path") != "turbulence_strain":
+                continue
+            signal = spec.params.get("signal") or spec.axis
+            if signal not in strains:
+                raise SpecError(f"spec {spec.id} needs the strain output {signal!r}, which plant "
+                                f"{self.plant.name!r} does not have (strain outputs: "
+                                f"{', '.join(strains) or 'none'}); remove it with specs.remove: "
+                                f"[{spec.id}], or use the rigid-aircraft set specs/acah_hover_rigid.yaml",
+                                spec.location)
 
     # ------------------------------------------------------------------ facts
     @property
@@ -126,20 +150,32 @@ class Design:
         raise SpecError(f"the design has no spec {spec_id!r} (has: {', '.join(self.spec_ids)})",
                         str(self.path))
 
-    def minimax_options(self, max_iterations: int | None = None) -> MinimaxOptions:
-        """Optimiser settings of the file's ``optimizer:`` section (``--max-iter`` wins)."""
-        opts = MinimaxOptions()
-        for key in ("max_iterations", "ftol", "xtol", "trust_radius", "constraint_push",
-                    "max_rejections"):
-            if key in self.optimizer_section:
-                value = self.optimizer_section[key]
-                if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value) or value <= 0:
-                    raise ConfigError(f"optimizer.{key} must be a positive number, got {value!r}",
-                                      where(self.optimizer_section, key, str(self.path)))
-                setattr(opts, key, type(getattr(opts, key))(value))
-        if max_iterations is not None:
-            opts.max_iterations = int(max_iterations)
-        return opts
+    def gains_from_file(self, path) -> np.ndarray:
+        """Free-gain vector from a ``result.json`` (``{"gains": {name: value}}``); missing free
+        gains keep their initial values.
+
+        Parameters
+        ----------
+        path : path-like
+
+        Returns
+        -------
+        ndarray
+            Free gains, in the order of :attr:`gain_names`.
+
+        Raises
+        ------
+        ConfigError
+            The file is unreadable, has no ``gains`` mapping, or names a gain that is not free.
+        """
+        path = Path(path)
+        try:
+            doc = json.loads(path.read_text())
+        except (OSError, ValueError) as exc:
+            raise ConfigError(f"cannot read gains file ({exc})", str(path)) from None
+        if not isinstance(doc, dict) or not isinstance(doc.get("gains"), dict):
+            raise ConfigError('a gains file is JSON {"gains": {name: value}}', str(path))
+        return self.architecture.gain_table.free_from_mapping(doc["gains"], source=f"{path}: gains")
 
     def gains_dict(self, x) -> dict[str, float]:
         """Free gains by name."""
