@@ -199,6 +199,27 @@ def loads_yaml(text: str, source: str = "<string>", allow_nonfinite: bool = Fals
         loader.dispose()
 
 
+def plain(value: Any) -> Any:
+    """Located YAML containers (:class:`YamlMap`, :class:`YamlList`) as plain dicts and lists,
+    keys as strings: what ``yaml.safe_dump`` and ``json`` take.
+
+    Parameters
+    ----------
+    value : any
+        A document or part of one, as :func:`load_yaml` read it.
+
+    Returns
+    -------
+    any
+        The same data without locations.
+    """
+    if isinstance(value, dict):
+        return {str(k): plain(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [plain(v) for v in value]
+    return value
+
+
 def where(container: Any, key: Any | None = None, default: str = "<input>") -> str:
     """Location of ``key`` in a located container, or ``default`` for plain containers."""
     if isinstance(container, (YamlMap, YamlList)):

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from workbench.aircraft.commands import cached_aircraft_plant
-from workbench.config import check_keys, require, where
+from workbench.config import check_keys, plain, require, where
 from workbench.errors import ConfigError, WorkbenchError
 from workbench.lti.linear_model import LinearModel
 from workbench.lti.model_files import MODEL_SUFFIXES as MODEL_FILE_SUFFIXES
@@ -205,18 +205,10 @@ def read_plant_source(section: Any, design_path: Path) -> PlantSource:
     # designs/x.yaml naming models/lctr2.yaml; the design's folder for a model beside it)
     here = Path(design_path).resolve().parent
     cache_root = next((b for b in (here, here.parent) if (b / aircraft).is_file()), here)
-    return PlantSource(aircraft=path, condition=_plain(condition), reduce=tuple(_plain(reduce)),
+    return PlantSource(aircraft=path, condition=plain(condition), reduce=tuple(plain(reduce)),
                        drop_states=tuple(drop), cache_dir=cache_root / "reports" / ".cache", given=aircraft,
                        where=where(section, None, src), field_where=locs)
 
-
-def _plain(value):
-    """Located YAML containers as plain dicts and lists (the cache key hashes them as JSON)."""
-    if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, list):
-        return [_plain(v) for v in value]
-    return value
 
 
 

@@ -36,7 +36,7 @@ from pathlib import Path
 
 import numpy as np
 
-from workbench.config import as_number, check_keys, load_yaml, require, where
+from workbench.config import as_number, check_keys, load_yaml, plain, require, where
 from workbench.errors import ConfigError, ModelError
 from workbench.lti.linear_model import LinearModel
 from workbench.lti.model_files import MODEL_SUFFIXES, read_model, state_space_from_document
@@ -151,19 +151,12 @@ def model_from_document(doc, path: str | os.PathLike) -> LinearModel:
     else:
         raise ConfigError(f"unknown structure {structure!r} (lateral_directional, heave or state_space)",
                           where(doc, "structure"))
-    meta = {k: _plain(doc[k]) for k in ("description", "source", "model_structure", "theta0",
+    meta = {k: plain(doc[k]) for k in ("description", "source", "model_structure", "theta0",
                                           "flex_factors", "static_elastic_check", "Phi_p") if k in doc}
     meta["file"] = str(path)
     meta["elastic_states"] = [s for s in model.states if s in ("eta_dot", "eta")]
     return model.replace(name=str(doc.get("name", Path(path).stem)), metadata=meta)
 
-
-def _plain(value):
-    if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, list):
-        return [_plain(v) for v in value]
-    return value
 
 
 def _coefficients(doc, key: str, allowed: list[str]) -> dict[str, float]:

@@ -34,7 +34,7 @@ from typing import Any, Sequence
 import numpy as np
 import yaml
 
-from workbench.config import atomic_write, load_yaml, where
+from workbench.config import atomic_write, load_yaml, plain, where
 from workbench.design.design import load_design
 from workbench.design.plant_source import MODEL_FILE_SUFFIXES, resolve_input_path
 from workbench.design.spec_sets import resolve_set_path
@@ -245,13 +245,6 @@ def sweep_points(params: Sequence[tuple[str, Sequence[Any]]]) -> list[list[tuple
     return [list(zip(paths, combo)) for combo in itertools.product(*[list(v) for _, v in params])]
 
 
-def _plain(node):
-    if isinstance(node, dict):
-        return {str(k): _plain(v) for k, v in node.items()}
-    if isinstance(node, list):
-        return [_plain(v) for v in node]
-    return node
-
 
 def _assign(doc, located, path: str, value, source: str) -> None:
     """Set the field at dotted ``path`` of the plain ``doc`` (``located``: the same document as
@@ -361,7 +354,7 @@ def point_design(design_path: str | Path, assignments: Sequence[tuple[str, Any]]
     design_path = Path(design_path).resolve()
     source = str(design_path)
     located = load_yaml(design_path)
-    doc = _plain(located)
+    doc = plain(located)
     folder = Path(folder)
     # the design stage's one path rule, so the point's file names the same files from its folder
     plant = doc.get("plant", {}) if isinstance(doc.get("plant"), dict) else {}

@@ -39,6 +39,7 @@ from typing import Any
 
 import numpy as np
 
+from workbench.config import load_yaml, plain
 from workbench.errors import WorkbenchError
 
 #: Rigid-body and structural frequency ranges (rad/s) when the design has no margin spec.
@@ -541,9 +542,8 @@ def spec_results(design, gains: dict) -> list:
 
 
 def _architecture_section(design_file) -> dict:
-    """The design file's ``architecture:`` section ({} when the file cannot be read again)."""
-    from workbench.config import load_yaml
-
+    """The design file's ``architecture:`` section as written, for the report's text of it ({}
+    when the file cannot be read again)."""
     try:
         doc = load_yaml(design_file)
     except WorkbenchError:
@@ -557,15 +557,8 @@ def _architecture_text(architecture: dict) -> str:
 
     if not architecture:
         return ""
-    return yaml.safe_dump(_plain(architecture), sort_keys=False, default_flow_style=None)
+    return yaml.safe_dump(plain(architecture), sort_keys=False, default_flow_style=None)
 
-
-def _plain(obj):
-    if isinstance(obj, dict):
-        return {str(k): _plain(v) for k, v in obj.items()}
-    if isinstance(obj, list):
-        return [_plain(v) for v in obj]
-    return obj
 
 
 def _strain_candidates(design, specs, axes) -> list[str]:
