@@ -260,7 +260,7 @@ def _cmd_specs(args) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    from workbench.design.schema import format_value, spec_library, spec_reference
+    from workbench.specs.library import format_value, spec_library, spec_reference
 
     console = Console(width=160)
     if args.set is not None:

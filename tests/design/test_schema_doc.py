@@ -24,7 +24,7 @@ from workbench.design.design_file import DESIGN_SECTIONS, DMO_KEYS, OPTIMIZER_KE
 from workbench.design.plant_source import CONDITION_KEYS, PLANT_KEYS
 from workbench.design.schema import (COMMAND_MODEL_KINDS, DMO_DEFAULTS, FIELDS, FIELDS_BY_PATH, OPTIMIZER_DEFAULTS,
                                      REGENERATE, main, render_markdown)
-from workbench.design.spec_sets import _ENTRY_KEYS, _FILE_KEYS, _SECTION_KEYS
+from workbench.design.spec_sets import ENTRY_KEYS, FILE_KEYS, SECTION_KEYS
 from workbench.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -48,8 +48,8 @@ INLINE_KEY_LISTS = {
 }
 #: The key tuples the loaders import; ``check_keys`` may take no other named list.
 NAMED_KEY_LISTS = {"DESIGN_SECTIONS", "OPTIMIZER_KEYS", "DMO_KEYS", "PLANT_KEYS", "CONDITION_KEYS",
-                   "ARCHITECTURE_KEYS", "AXIS_KEYS", "FEEDBACK_KEYS", "GAIN_KEYS", "_ENTRY_KEYS", "_SECTION_KEYS",
-                   "_FILE_KEYS"}
+                   "ARCHITECTURE_KEYS", "AXIS_KEYS", "FEEDBACK_KEYS", "GAIN_KEYS", "ENTRY_KEYS", "SECTION_KEYS",
+                   "FILE_KEYS"}
 LOADERS = (design_file, plant_source, architecture_file, spec_sets)
 
 
@@ -89,9 +89,9 @@ def _accepted() -> dict[str, set[str]]:
         # the loader's own exclusions (checked by test_feedback_key_exclusions_are_the_loaders)
         f"{AXIS}.feedback[]": set(FEEDBACK_KEYS) - {"pi_ratio"},
         f"{AXIS}.structural[]": set(FEEDBACK_KEYS) - {"reference", "integral_ratio"},
-        "gains": set(), "gains.<gain>": set(GAIN_KEYS), "specs": set(_SECTION_KEYS), "specs.override": set(),
-        "specs.override.<key>": {"type"}, "specs.add[]": set(_ENTRY_KEYS), "optimizer": set(OPTIMIZER_KEYS),
-        "dmo": set(DMO_KEYS), "<spec_set>": set(_FILE_KEYS), "<spec_set>.specs[]": set(_ENTRY_KEYS),
+        "gains": set(), "gains.<gain>": set(GAIN_KEYS), "specs": set(SECTION_KEYS), "specs.override": set(),
+        "specs.override.<key>": {"type"}, "specs.add[]": set(ENTRY_KEYS), "optimizer": set(OPTIMIZER_KEYS),
+        "dmo": set(DMO_KEYS), "<spec_set>": set(FILE_KEYS), "<spec_set>.specs[]": set(ENTRY_KEYS),
     }
     inline = _inline_key_lists()
     unmapped = set(inline) - set(INLINE_KEY_LISTS)

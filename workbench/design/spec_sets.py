@@ -39,9 +39,9 @@ from workbench.config import YamlMap, check_keys, load_yaml, where
 from workbench.errors import ConfigError, SpecError, WorkbenchError
 from workbench.specs.base import Spec, get_spec_class
 
-_ENTRY_KEYS = ("spec", "axis", "axes", "variant", "type", "parameters", "per_axis", "description")
-_SECTION_KEYS = ("set", "override", "add", "remove")
-_FILE_KEYS = ("name", "description", "source", "notes", "specs")
+ENTRY_KEYS = ("spec", "axis", "axes", "variant", "type", "parameters", "per_axis", "description")
+SECTION_KEYS = ("set", "override", "add", "remove")
+FILE_KEYS = ("name", "description", "source", "notes", "specs")
 
 
 def repo_root() -> Path:
@@ -71,7 +71,7 @@ def _entry_specs(entry: Any, idx: int, seq: Any, axes: set[str] | None) -> list[
     loc = where(seq, idx)
     if not isinstance(entry, dict):
         raise SpecError("a spec entry must be a mapping with at least 'spec'", loc)
-    check_keys(entry, _ENTRY_KEYS, loc)
+    check_keys(entry, ENTRY_KEYS, loc)
     if "spec" not in entry:
         raise SpecError("missing required field 'spec'", loc)
     try:
@@ -134,7 +134,7 @@ def load_spec_file(path: str | os.PathLike, axes: Iterable[str] | None = None) -
     doc = load_yaml(path)
     if not isinstance(doc, dict) or "specs" not in doc:
         raise SpecError("a spec set needs a 'specs' list", where(doc, None, str(path)))
-    check_keys(doc, _FILE_KEYS, str(path))
+    check_keys(doc, FILE_KEYS, str(path))
     seq = doc["specs"]
     if not isinstance(seq, list):
         raise SpecError("'specs' must be a list of entries", where(doc, "specs", str(path)))
@@ -285,7 +285,7 @@ def read_specs_section(section: Any, relative_to: str | os.PathLike | None = Non
     ctx = where(section, None, "<specs section>")
     if not isinstance(section, dict):
         raise SpecError("the specs section must be a mapping with 'set' (and optional 'override')", ctx)
-    check_keys(section, _SECTION_KEYS, ctx)
+    check_keys(section, SECTION_KEYS, ctx)
     base = relative_to
     if base is None and isinstance(section, YamlMap) and section.source not in ("<string>", ""):
         base = section.source
