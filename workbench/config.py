@@ -8,6 +8,14 @@ so a user can go straight to the line.
 
 Non-finite numbers (``.nan``, ``.inf``) are rejected at load time unless ``allow_nonfinite`` is
 set: a NaN in a design file is always a typo.
+
+Safe by construction: a file must be UTF-8 text; only plain YAML types are built (mappings with
+scalar keys, sequences, strings, numbers, booleans, null) and every tag other than those
+(``!!python/...``, ``!!binary``, ``!!timestamp``, local ``!tags``) is refused at its line;
+scalars resolve by the YAML 1.2 core schema (``1e-5`` and ``3e300`` are numbers; ``yes``,
+``on`` and ``2024-01-01`` are strings; no ``<<`` merge keys); alias expansion is bounded
+(:data:`MAX_YAML_NODES`) and a recursive alias is an error, so a small file cannot expand into a
+huge document.
 """
 from __future__ import annotations
 
@@ -15,6 +23,7 @@ import contextlib
 import contextvars
 import math
 import os
+import re
 import tempfile
 from pathlib import Path
 from typing import Any, Iterable
@@ -80,30 +89,101 @@ def _join(path: str, key: Any) -> str:
     return f"{path}.{key}" if path else str(key)
 
 
-class _LocatingLoader(yaml.SafeLoader):
-    """SafeLoader that builds :class:`YamlMap` / :class:`YamlList` with line numbers."""
+#: The most nodes one document may expand to (aliases counted at every use): the largest input
+#: of the repository (models/lctr2.yaml) has 635, so this is 300 times the largest real input,
+#: and a "billion laughs" document stops here in well under a second.
+MAX_YAML_NODES = 200_000
+_TAG = "tag:yaml.org,2002:"
+#: Tags a document may carry (implicitly, or written out as ``!!str`` etc.).
+_PLAIN_SCALAR_TAGS = {_TAG + t for t in ("str", "int", "float", "bool", "null")}
+
+
+class _CoreSchemaResolver(yaml.resolver.BaseResolver):
+    """Implicit scalar resolution of the YAML 1.2 core schema (PyYAML resolves by YAML 1.1,
+    where ``1e-5`` is a string and ``no`` a boolean)."""
+
+
+for _tag, _pattern, _first in (
+        ("bool", r"true|True|TRUE|false|False|FALSE", "tTfF"),
+        ("int", r"[-+]?[0-9]+|0x[0-9a-fA-F]+", "-+0123456789"),
+        ("float", r"[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN)",
+         "-+0123456789."),
+        ("null", r"~|null|Null|NULL|", ["~", "n", "N", ""])):
+    _CoreSchemaResolver.add_implicit_resolver(_TAG + _tag, re.compile(f"^(?:{_pattern})$"), list(_first))
+
+
+class _CoreSchemaConstructor(yaml.constructor.SafeConstructor):
+    """Plain scalars only; decimal integers are base 10 (YAML 1.1 read ``010`` as 8)."""
+
+    def construct_yaml_int(self, node):
+        value = self.construct_scalar(node)
+        return int(value, 16) if value.lower().startswith("0x") else int(value, 10)
+
+
+_CoreSchemaConstructor.add_constructor(_TAG + "int", _CoreSchemaConstructor.construct_yaml_int)
+
+
+class _LocatingLoader(yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser, yaml.composer.Composer,
+                      _CoreSchemaConstructor, _CoreSchemaResolver):
+    """A safe loader of plain YAML (core schema) whose containers remember their lines."""
+
+    def __init__(self, stream):
+        yaml.reader.Reader.__init__(self, stream)
+        yaml.scanner.Scanner.__init__(self)
+        yaml.parser.Parser.__init__(self)
+        yaml.composer.Composer.__init__(self)
+        _CoreSchemaConstructor.__init__(self)
+        _CoreSchemaResolver.__init__(self)
+        self.nodes_built = 0
+        self.open_nodes: set[int] = set()
+
+
+def _at(loader, node, path) -> str:
+    return f"{loader.name}:{node.start_mark.line + 1}: field {path or '<root>'}"
+
+
+def _check_node(loader, node, path) -> None:
+    """Refuse what is not plain YAML: tags, too many nodes, a recursive alias."""
+    loader.nodes_built += 1
+    if loader.nodes_built > MAX_YAML_NODES:
+        raise ConfigError(f"the document expands to more than {MAX_YAML_NODES} nodes (aliases "
+                          "included): not a workbench input", _at(loader, node, path))
+    if id(node) in loader.open_nodes:
+        raise ConfigError("a recursive alias (a node that contains itself)", _at(loader, node, path))
+    expected = {yaml.MappingNode: _TAG + "map", yaml.SequenceNode: _TAG + "seq"}.get(type(node))
+    if (node.tag != expected) if expected else (node.tag not in _PLAIN_SCALAR_TAGS):
+        raise ConfigError(f"YAML tag {node.tag!r} is not allowed: inputs hold plain mappings, lists, "
+                          "strings, numbers, booleans and null", _at(loader, node, path))
 
 
 def _construct(loader: _LocatingLoader, node: yaml.Node, path: str, allow_nonfinite: bool):
     source = loader.name
+    _check_node(loader, node, path)
     if isinstance(node, yaml.MappingNode):
-        loader.flatten_mapping(node)
         out = YamlMap()
         out.source, out.line, out.path = source, node.start_mark.line + 1, path
+        loader.open_nodes.add(id(node))
         for key_node, value_node in node.value:
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise ConfigError("a key must be a plain name or number, not a mapping or list ('? [...]')",
+                                  _at(loader, key_node, path))
+            _check_node(loader, key_node, path)
             key = loader.construct_object(key_node, deep=True)
             if key in out:
                 raise ConfigError(f"duplicate key {key!r}",
                                   f"{source}:{key_node.start_mark.line + 1}: field {_join(path, key)}")
             out.key_lines[key] = key_node.start_mark.line + 1
             out[key] = _construct(loader, value_node, _join(path, key), allow_nonfinite)
+        loader.open_nodes.discard(id(node))
         return out
     if isinstance(node, yaml.SequenceNode):
         out = YamlList()
         out.source, out.line, out.path = source, node.start_mark.line + 1, path
+        loader.open_nodes.add(id(node))
         for i, item in enumerate(node.value):
             out.item_lines.append(item.start_mark.line + 1)
             out.append(_construct(loader, item, f"{path}[{i}]", allow_nonfinite))
+        loader.open_nodes.discard(id(node))
         return out
     value = loader.construct_object(node, deep=True)
     if isinstance(value, float) and not math.isfinite(value) and not allow_nonfinite:
@@ -170,23 +250,30 @@ def load_yaml(path: str | os.PathLike, allow_nonfinite: bool = False) -> Any:
     Raises
     ------
     ConfigError
-        The file does not exist, is not valid YAML (with its line and column), or holds a
+        The file does not exist, is not UTF-8 text, is not valid YAML (with its line and
+        column), holds a tag, a non-scalar key, a recursive or too-expansive alias, or a
         non-finite number.
     """
     path = Path(path)
     try:
-        text = path.read_text()
+        data = path.read_bytes()
     except OSError as exc:
         raise ConfigError(f"cannot read file ({exc.strerror})", str(path)) from None
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start}): a YAML "
+                          "input is a UTF-8 text file", str(path)) from None
     note_input(path)
     return loads_yaml(text, source=str(path), allow_nonfinite=allow_nonfinite)
 
 
 def loads_yaml(text: str, source: str = "<string>", allow_nonfinite: bool = False) -> Any:
     """Parse YAML text into located containers (see :func:`load_yaml`)."""
-    loader = _LocatingLoader(text)
-    loader.name = source
+    loader = None
     try:
+        loader = _LocatingLoader(text)
+        loader.name = source
         node = loader.get_single_node()
         if node is None:
             raise ConfigError("empty document", source)
@@ -195,8 +282,43 @@ def loads_yaml(text: str, source: str = "<string>", allow_nonfinite: bool = Fals
         mark = exc.problem_mark
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
         raise ConfigError(f"invalid YAML: {exc.problem}", where) from None
+    except yaml.YAMLError as exc:          # e.g. a control character the reader refuses
+        raise ConfigError(f"invalid YAML: {' '.join(str(exc).split())}", source) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
+
+
+class _CoreSchemaDumper(yaml.emitter.Emitter, yaml.serializer.Serializer, yaml.representer.SafeRepresenter,
+                        _CoreSchemaResolver):
+    """A safe dumper that quotes exactly the strings :func:`loads_yaml` would read as something
+    else (``"1e3"``, ``"true"``, ``"null"``), by the same core-schema resolver."""
+
+    def __init__(self, stream, **kwargs):
+        yaml.emitter.Emitter.__init__(self, stream, **{k: kwargs[k] for k in ("width", "allow_unicode")
+                                                       if k in kwargs})
+        yaml.serializer.Serializer.__init__(self)
+        yaml.representer.SafeRepresenter.__init__(self, default_flow_style=kwargs.get("default_flow_style"),
+                                                  sort_keys=kwargs.get("sort_keys", False))
+        _CoreSchemaResolver.__init__(self)
+
+
+def dump_yaml(data: Any, **options) -> str:
+    """YAML text that :func:`loads_yaml` reads back as ``data`` (strings that look like numbers
+    or booleans are quoted by the loader's own YAML 1.2 rules).
+
+    Parameters
+    ----------
+    data : any
+        Plain data (see :func:`plain`).
+    **options
+        ``default_flow_style``, ``sort_keys`` (default False), ``width``, ``allow_unicode``.
+
+    Returns
+    -------
+    str
+    """
+    return yaml.dump(plain(data), Dumper=_CoreSchemaDumper, **options)
 
 
 def plain(value: Any) -> Any:

@@ -246,7 +246,7 @@ def test_bad_entries_names_and_units_are_located(tmp_path):
     assert f"{f}:1: field states[1]" in msg and "duplicate state name 'x'" in msg
     msg = _error(f, SMALL + "units: {x: ft, F: lbf}\n")
     assert f"{f}:7: field units.F" in msg and "not a state, input or output" in msg
-    msg = _error(f, SMALL.replace("outputs: [x]", "outputs: [on]"))
+    msg = _error(f, SMALL.replace("outputs: [x]", "outputs: [true]"))
     assert f"{f}:3: field outputs[0]" in msg and "quote it" in msg
     msg = _error(f, SMALL + "Lp: 1\n")
     assert f"{f}:7: field Lp" in msg and "unknown field 'Lp'" in msg

@@ -367,10 +367,12 @@ def load_airfoil_csv(path: str | Path, name: str | None = None) -> Airfoil:
     path = Path(path)
     name = name or path.stem
     try:
-        with path.open(newline="") as fh:
+        with path.open(newline="", encoding="utf-8-sig") as fh:
             rows = list(csv.DictReader(fh))
     except OSError as exc:
         raise ConfigError(f"cannot read airfoil table ({exc.strerror})", str(path)) from None
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise ConfigError(f"not a UTF-8 CSV table ({exc})", str(path)) from None
     note_input(path)
     needed = ("alpha_deg", "mach", "cl", "cd")
     if not rows or any(col not in rows[0] for col in needed):

@@ -68,9 +68,8 @@ from pathlib import Path
 from typing import Any, Mapping
 
 import numpy as np
-import yaml
 
-from workbench.config import atomic_write, check_keys, load_yaml, note_input, require, where
+from workbench.config import atomic_write, check_keys, dump_yaml, load_yaml, note_input, require, where
 from workbench.errors import ConfigError, ModelError
 from workbench.lti.linear_model import LinearModel
 
@@ -317,8 +316,7 @@ def state_space_yaml(model: LinearModel) -> str:
     if units:
         header["units"] = units
     text = ["# Linear state-space model: xdot = A x + B u, y = C x + D u (workbench.lti.model_files)",
-            yaml.safe_dump(header, sort_keys=False, default_flow_style=None, width=float("inf"),
-                           allow_unicode=True).rstrip()]
+            dump_yaml(header, default_flow_style=None, width=float("inf"), allow_unicode=True).rstrip()]
     for key in ("A", "B", "C", "D"):
         M = getattr(model, key)
         if M.shape[0] == 0 or M.shape[1] == 0:

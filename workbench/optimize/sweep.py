@@ -34,7 +34,7 @@ from typing import Any, Sequence
 import numpy as np
 import yaml
 
-from workbench.config import atomic_write, load_yaml, plain, where
+from workbench.config import atomic_write, dump_yaml, load_yaml, plain, where
 from workbench.design.design import load_design
 from workbench.design.plant_source import MODEL_FILE_SUFFIXES, resolve_input_path
 from workbench.design.spec_sets import resolve_set_path
@@ -383,7 +383,7 @@ def point_design(design_path: str | Path, assignments: Sequence[tuple[str, Any]]
         doc["plant"]["model"] = str(plant.save(folder / "plant.npz").resolve())
     out = folder / "design.yaml"
     header = (f"# sweep point of {design_path}\n# " + ", ".join(f"{p}={v!r}" for p, v in assignments) + "\n")
-    atomic_write(out, header + yaml.safe_dump(doc, sort_keys=False))
+    atomic_write(out, header + dump_yaml(doc))
     return out
 
 
