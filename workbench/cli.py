@@ -396,7 +396,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("design", metavar="DESIGN.yaml", help="the design file (docs/design_file.md)")
     p.add_argument("--out", metavar="DIR", default=None, help="output folder (default reports/<design name>/)")
     p.add_argument("--quiet", action="store_true", help="no progress display or summary")
-    p.add_argument("--max-iter", type=int, default=None, metavar="N", help="iteration limit per stage")
+    p.add_argument("--max-iter", type=_positive_int, default=None, metavar="N",
+                   help="iteration limit per stage (a whole number >= 1)")
     p.add_argument("--gains", metavar="result.json", default=None, help="start from these gains")
     p.add_argument("--no-report", action="store_true", help="write result.json only")
     p.set_defaults(func=_cmd_run)
@@ -505,6 +506,17 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --set: the design axes (comma-separated) the set is filtered to")
     p.set_defaults(func=_cmd_specs)
     return parser
+
+
+def _positive_int(text: str) -> int:
+    """An argparse type: a whole number >= 1 (argparse prints the message and exits 2)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {value}")
+    return value
 
 
 def main(argv: Sequence[str] | None = None) -> int:

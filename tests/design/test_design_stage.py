@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from workbench.design import load_design, load_spec_set, read_design_file, resolve_input_path
-from workbench.errors import SpecError
+from workbench.errors import ConfigError, SpecError
 from workbench.lti import LinearModel, write_model
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -106,3 +106,32 @@ def test_strain_spec_on_a_plant_without_strain_is_a_located_error_naming_remove(
     design = load_design(_rigid_design(tmp_path, "acah_hover_rigid.yaml"))
     assert not STRUCTURAL & set(design.spec_ids)
     assert np.all(np.isfinite(design.evaluate().values))
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ("name: lctr_hover_heave", "name: ../../escaped", ["name '../../escaped'", "result folder"]),
+    ("name: lctr_hover_heave", "name: " + "x" * 101, ["at most 100 characters"]),
+    ("name: lctr_hover_heave", "name: [a, b]", ["name and description are text"]),
+    ("      crossover: 1.5", "      crossover: 0.0", ["crossover must be a frequency > 0 rad/s"]),
+])
+def test_names_that_become_paths_and_meaningless_crossovers_are_located_errors(tmp_path, old, new, words):
+    """A design name is a folder name (no separators, no '..', bounded length) and a crossover
+    is a positive frequency: each refusal names the file and the line of the field."""
+    text = HEAVE.read_text()
+    assert old in text
+    path = tmp_path / "design.yaml"
+    path.write_text(text.replace(old, new, 1).replace("specs/acah_hover.yaml", str(ROOT / "specs" / "acah_hover.yaml")))
+    line = 1 + path.read_text()[:path.read_text().index(new)].count("\n")
+    with pytest.raises(ConfigError) as exc:
+        read_design_file(path)
+    assert f"{path}:{line}" in str(exc.value) and all(w in str(exc.value) for w in words), str(exc.value)
+
+
+def test_max_iter_must_be_positive_on_the_command_line():
+    """``--max-iter -1`` is refused like the YAML form (exit 2, one message), before any work."""
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, "-m", "workbench.cli", "run", str(HEAVE), "--max-iter", "-1"],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and "whole number >= 1" in proc.stderr and "Traceback" not in proc.stderr

@@ -376,6 +376,8 @@ def _axis(aname, ax, axes, default_act, src) -> AxisDefinition:
                             actuator.rate_limit, name=f"{aname}/act")
     response = _signal_ref(require(ax, "response", (str, dict), src), ax, "response", src)
     crossover = _num(ax, "crossover", src) if "crossover" in ax else None
+    if crossover is not None and not crossover > 0:
+        raise ConfigError(f"crossover must be a frequency > 0 rad/s, got {crossover}", where(ax, "crossover", src))
     cm = _command_model(ax, aname, src)
     delay = 0.0
     if cm is not None:

@@ -18,6 +18,7 @@ Every later stage takes these objects; nothing after :func:`read_design_file` re
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
@@ -30,6 +31,10 @@ from workbench.design.plant_source import PlantSource, read_plant_source
 from workbench.design.spec_sets import SpecSetReference, read_specs_section
 from workbench.errors import ConfigError
 
+#: A design name becomes a folder name (``reports/<name>/``): letters, digits, ``_ . -``, not
+#: starting with a dot, at most this long (well inside every file system's 255-byte limit).
+NAME_MAX_LENGTH = 100
+_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]*")
 DESIGN_SECTIONS = ("name", "description", "plant", "architecture", "gains", "specs", "optimizer", "dmo")
 OPTIMIZER_KEYS = ("max_iterations", "ftol", "xtol", "trust_radius", "constraint_push", "max_rejections")
 DMO_KEYS = ("specs", "step_percent", "start_percent", "steps", "freeze_after")
@@ -192,6 +197,11 @@ def read_design_file(path) -> DesignFile:
     if not isinstance(name, str) or not isinstance(description, str):
         raise ConfigError("name and description are text", where(doc, "name" if not isinstance(name, str)
                                                                  else "description", src))
+    if not (_NAME.fullmatch(name) and len(name) <= NAME_MAX_LENGTH):
+        # the name is the result folder's: no separators, no "..", no hidden or huge names
+        raise ConfigError(f"name {name[:40]!r} must be letters, digits, '_', '.', '-' (not starting with "
+                          f"'.' or '-'), at most {NAME_MAX_LENGTH} characters: it names the result folder",
+                          where(doc, "name", src) if "name" in doc else src)
     return DesignFile(path, name, description, read_plant_source(doc["plant"], path),
                       read_architecture(doc["architecture"], src), read_gains(doc["gains"], src),
                       read_specs_section(doc["specs"], path) if "specs" in doc else None,
