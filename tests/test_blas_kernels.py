@@ -45,15 +45,23 @@ def _cpu_flags() -> set[str]:
     return set(line.split(":", 1)[-1].split())
 
 
+#: The kernels this machine can run (a kernel its CPU lacks the instructions of would crash).
+RUNNABLE = sorted(k for k, (flag, _) in KERNELS.items() if flag in _cpu_flags())
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("kernel", sorted(KERNELS))
+def test_numpy_links_a_dynamic_arch_openblas_with_several_runnable_kernels():
+    """The wheels pip installs link OpenBLAS built with DYNAMIC_ARCH, and this x86-64 CPU runs
+    at least the generic and the SSE4.2 kernels: the comparison below has kernels to compare."""
+    assert _openblas_dynamic(), np.show_config(mode="dicts")["Build Dependencies"]["blas"]
+    assert {"Prescott", "Nehalem"} <= set(RUNNABLE), RUNNABLE
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("kernel", RUNNABLE)
 def test_sensitive_numbers_hold_on_every_openblas_kernel(kernel):
     """The speed-regression pins and the mean-axis matching pass with ``kernel`` forced."""
-    if not _openblas_dynamic():
-        pytest.skip("numpy's BLAS is not a DYNAMIC_ARCH OpenBLAS: no kernel to force")
-    flag, reported = KERNELS[kernel]
-    if flag not in _cpu_flags():
-        pytest.skip(f"this CPU lacks {flag}: cannot run the {kernel} kernel")
+    reported = KERNELS[kernel][1]
     env = {**os.environ, "OPENBLAS_CORETYPE": kernel, "OPENBLAS_VERBOSE": "2", "OPENBLAS_NUM_THREADS": "1"}
     # OpenBLAS names its kernel on stderr when it loads (pytest's capture would swallow it)
     probe = subprocess.run([sys.executable, "-c", "import numpy, scipy.linalg"], env=env,

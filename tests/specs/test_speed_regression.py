@@ -34,7 +34,6 @@ from workbench.specs.core import MAXIMIZE_TOL
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(__file__).resolve().parent / "data" / "speed_regression_values.json"
-sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 #: Relative size of the probing perturbation of the plant: far above the solvers' stopping
 #: noise (~1e-14) so the probed change is the linear response, far below anything nonlinear.
@@ -245,6 +244,7 @@ def test_every_spec_value_and_gradient_unchanged(case, current, probed, referenc
 if __name__ == "__main__":
     import subprocess
 
+    sys.path.insert(0, str(Path(__file__).resolve().parent))     # toy_analysis, as conftest.py does for pytest
     if "--write" not in sys.argv:
         sys.exit("usage: python tests/specs/test_speed_regression.py --write")
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
