@@ -2,7 +2,7 @@
 function, and the optimiser imports nothing from ``aircraft``.
 
 Independent source: the source text itself (every ``import`` statement, parsed with ``ast``,
-wherever it stands), against the stage order that DESIGN.md and the package docstring state.
+wherever it stands), against the stage order the package docstring states.
 """
 from __future__ import annotations
 
@@ -70,17 +70,14 @@ def test_the_optimiser_knows_nothing_of_aircraft():
     assert not bad, bad
 
 
-def test_the_stated_orders_match_this_one():
-    """The package docstring and DESIGN.md (where the shared folder is present) state the same
-    order of the stages this test enforces."""
+def test_the_stated_order_matches_this_one():
+    """The package docstring states the order of the stages this test enforces.
+
+    (DESIGN.md lives outside the repository, in a shared folder CI does not version with the code,
+    so it is not asserted here; the package docstring is the copy that travels with the code.)
+    """
     import workbench
 
     doc_order = [w.strip("`") for w in workbench.__doc__.split("higher one):", 1)[1]
                  .split("See", 1)[0].replace("->", " ").replace(".", " ").split() if w.strip("`").isidentifier()]
     assert doc_order == [s for s in STAGES if s not in ("errors",)], doc_order
-    design_md = ROOT.parent / "shared" / "DESIGN.md"
-    if design_md.is_file():
-        text = design_md.read_text().split("Data flows one way:", 1)[1].split("\n\n", 1)[0]
-        named = [s for s in STAGES[2:] if f"`{s}`" in text]
-        positions = [text.index(f"`{s}`") for s in named]
-        assert named == [s for s in STAGES[2:] if s != "cli"] + ["cli"] and positions == sorted(positions), text
