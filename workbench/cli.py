@@ -9,11 +9,12 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import warnings
 from typing import Sequence
 
 import numpy as np
 
-from workbench.errors import WorkbenchError
+from workbench.errors import WorkbenchError, WorkbenchWarning
 
 def _cmd_model_list(args) -> int:
     from workbench.lti import list_models, load_model
@@ -107,6 +108,9 @@ def _cmd_model_import(args) -> int:
     from workbench.lti import load_model
     from workbench.lti.model_files import write_model
 
+    from workbench.config import check_writable
+
+    check_writable(args.out, location=f"--out {args.out}")
     model = load_model(args.file)
     path = write_model(model, args.out)
     print(f"{model} -> {path}")
@@ -164,17 +168,29 @@ def _cmd_run(args) -> int:
     from workbench.optimize.run import run_design
 
     out, doc = run_design(args.design, out_dir=args.out, quiet=args.quiet or not sys.stderr.isatty(),
-                          max_iterations=args.max_iter, gains_file=args.gains)
+                          max_iterations=args.max_iter, gains_file=args.gains,
+                          also_writes=() if args.no_report else ("report.html",))
     if not args.no_report:
-        from workbench.report.html import write_report
-
-        write_report([out], out / "report.html")
+        _report_after(out, "result.json")
     if not args.quiet:
         _spec_table(doc, f"{doc['design']['name']}: optimised")
         times = doc["timings"]
         print(f"wrote {out / 'result.json'}" + ("" if args.no_report else f" and {out / 'report.html'}")
               + f" ({times['total_s']:.1f} s)")
     return 0
+
+
+def _report_after(folder, written: str) -> None:
+    """Render ``report.html`` in ``folder`` after ``written`` is safely there: a report that
+    cannot be written does not lose the result, and the message says so."""
+    from workbench.errors import OutputError
+    from workbench.report.html import write_report
+
+    try:
+        write_report([folder], folder / "report.html")
+    except OutputError as exc:
+        raise OutputError(f"{exc.message}; {folder / written} was written: render the report later "
+                          f"with design report {folder} --out FILE", exc.location) from None
 
 
 def _cmd_evaluate(args) -> int:
@@ -229,11 +245,10 @@ def _cmd_dmo(args) -> int:
     # unless --workers / --scheduler ask otherwise
     with make_executor(args.workers, args.scheduler, default_workers=1) as executor:
         outcome = run_dmo(args.design, out_dir=args.out, steps=args.steps, step_percent=args.step,
-                          start_percent=args.start, resume=args.resume, executor=executor, quiet=quiet)
+                          start_percent=args.start, resume=args.resume, executor=executor, quiet=quiet,
+                          also_writes=() if args.no_report else ("report.html",))
     if not args.no_report and (outcome.directory / "result.json").exists():
-        from workbench.report.html import write_report
-
-        write_report([outcome.directory], outcome.directory / "report.html")
+        _report_after(outcome.directory, "dmo.csv")
     if not args.quiet:
         moved = ", ".join(f"{k} {v:+g} %" for k, v in outcome.moved_boundaries.items())
         print(f"DMO start margins: {moved}")
@@ -530,14 +545,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     np.set_printoptions(precision=5, suppress=True)
-    try:
-        return int(args.func(args) or 0)
-    except WorkbenchError as exc:
-        print(f"design: error: {exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("design: interrupted", file=sys.stderr)
-        return 130
+    with warnings.catch_warnings():
+        library_show = warnings.showwarning
+
+        def show(message, category, filename, lineno, file=None, line=None):
+            if issubclass(category, WorkbenchWarning):  # one line, like an error, and go on
+                print(f"design: warning: {message}", file=sys.stderr)
+            else:
+                library_show(message, category, filename, lineno, file, line)
+
+        warnings.showwarning = show
+        warnings.simplefilter("always", WorkbenchWarning)
+        try:
+            return int(args.func(args) or 0)
+        except WorkbenchError as exc:
+            print(f"design: error: {exc}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt:
+            print("design: interrupted", file=sys.stderr)
+            return 130
 
 
 if __name__ == "__main__":  # pragma: no cover

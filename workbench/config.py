@@ -30,7 +30,7 @@ from typing import Any, Iterable
 
 import yaml
 
-from workbench.errors import ConfigError
+from workbench.errors import ConfigError, OutputError
 
 
 class YamlMap(dict):
@@ -393,6 +393,82 @@ def as_number(mapping: Any, key: Any, context: str = "<input>") -> float:
     return float(value)
 
 
+def _name_max(folder: Path) -> int:
+    try:
+        return os.pathconf(folder, "PC_NAME_MAX")
+    except (OSError, ValueError, AttributeError):  # not every platform or file system says
+        return 255
+
+
+def _existing_ancestor(folder: Path, location: str) -> Path:
+    """The nearest existing ancestor of ``folder``; every missing component must be creatable."""
+    probe = folder
+    while not probe.exists():
+        if probe.is_symlink():  # a dangling link: mkdir would fail on it
+            raise OutputError(f"{probe} is a broken symbolic link; remove it or choose another output",
+                              location)
+        if probe.parent == probe:
+            break
+        probe = probe.parent
+    if not probe.is_dir():
+        raise OutputError(f"{probe} is a file, so no folder can be made under it; choose another output",
+                          location)
+    return probe
+
+
+def check_writable(path: str | os.PathLike, folder: bool = False, location: str | None = None) -> Path:
+    """Check, before any long computation, that an output can be written.
+
+    The check is a real probe, not a permission-bit test (``os.access`` says yes to root on a
+    read-only mount): a temporary file is created and removed in the folder the output goes to
+    (or, if that folder does not exist yet, in its nearest existing ancestor, where it would be
+    made). Nothing is left behind; missing folders are not created.
+
+    Parameters
+    ----------
+    path : path-like
+        The output file, or with ``folder=True`` the output folder.
+    folder : bool
+        ``path`` names a folder (it may exist, as a folder) rather than a file.
+    location : str, optional
+        Where the path came from for the message (default: the path itself).
+
+    Returns
+    -------
+    Path
+        ``path``, as a Path.
+
+    Raises
+    ------
+    OutputError
+        The path (or a part of it) is a file where a folder is needed or a folder where a file
+        is, a name is longer than the file system allows, or the folder cannot be written.
+    """
+    path = Path(path)
+    where_ = location or str(path)
+    limit = _name_max(Path("."))
+    for part in path.parts:  # before any stat: a too-long name makes exists() raise
+        if len(os.fsencode(part)) > limit:
+            raise OutputError(f"the name {part[:40]!r}... is longer than the file system allows "
+                              f"({len(os.fsencode(part))} > {limit} bytes); choose a shorter one", where_)
+    if folder:
+        if path.exists() and not path.is_dir():
+            raise OutputError("exists and is not a folder; choose another output folder", where_)
+        target = path
+    else:
+        if path.is_dir():
+            raise OutputError("is a folder; name a file (or remove the folder)", where_)
+        target = path.parent
+    probe_in = _existing_ancestor(target, where_)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".workbench-write-check.", dir=probe_in)
+    except OSError as exc:
+        raise OutputError(f"cannot write in {probe_in} ({exc.strerror}); choose another output", where_) from None
+    os.close(fd)
+    os.unlink(tmp)
+    return path
+
+
 def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:
     """Write a file atomically: a temporary file in the same folder, then rename.
 
@@ -409,8 +485,22 @@ def atomic_write(path: str | os.PathLike, data: str | bytes) -> Path:
     -------
     Path
         The destination path.
+
+    Raises
+    ------
+    OutputError
+        The file cannot be written (read-only folder, a file in the way of a folder, a folder in
+        the way of the file, a name too long, the disk full); nothing is left behind.
     """
     path = Path(path)
+    try:
+        return _atomic_write(path, data)
+    except OSError as exc:
+        reason = exc.strerror or type(exc).__name__
+        raise OutputError(f"could not write this file ({reason})", str(path)) from None
+
+
+def _atomic_write(path: Path, data: str | bytes) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     mode = "wb" if isinstance(data, bytes) else "w"
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)

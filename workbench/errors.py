@@ -51,3 +51,14 @@ class OptimizationError(WorkbenchError):
 
 class TrimError(WorkbenchError):
     """Trim of the nonlinear aircraft model did not converge."""
+
+
+class OutputError(WorkbenchError):
+    """An output file or folder cannot be written (read-only, under a file, a folder in the way,
+    a name too long, the disk full)."""
+
+
+class WorkbenchWarning(UserWarning):
+    """An input the workbench accepts but whose result a user should not trust blindly (an
+    advance ratio beyond the range the model was checked in, ...). Located like an error; the
+    CLI prints it as one line (``design: warning: ...``) and goes on."""

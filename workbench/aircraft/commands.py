@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from importlib import metadata
 from pathlib import Path
 from typing import Any, Mapping, Sequence
@@ -18,7 +19,7 @@ import pandas as pd
 from workbench.aircraft.aircraft_data import load_aircraft
 from workbench.aircraft.linearize import linearize
 from workbench.aircraft.trim import TrimCondition, trim
-from workbench.config import atomic_write, recording_inputs
+from workbench.config import atomic_write, check_writable, recording_inputs
 from workbench.errors import ConfigError, WorkbenchError
 from workbench.lti.linear_model import LinearModel
 
@@ -27,6 +28,15 @@ _KNOT = {"m": 0.5144444444444445, "ft": 1.6878098571011957}
 
 def _condition(aircraft, speed_kt: float, climb_deg: float, turn_rate_deg_s: float,
                nacelle_deg: dict | None = None) -> TrimCondition:
+    for label, value, low, high in (("speed_kt (--speed)", speed_kt, 0.0, math.inf),
+                                    ("climb_deg (--climb)", climb_deg, -90.0, 90.0),
+                                    ("turn_rate_deg_s (--turn-rate)", turn_rate_deg_s, -math.inf, math.inf),
+                                    *((f"nacelle angle {k} (--nacelle)", v, -math.inf, math.inf)
+                                      for k, v in (nacelle_deg or {}).items())):
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and low <= value <= high
+                and not (high == 90.0 and abs(value) == 90.0)):
+            bounds = {0.0: ">= 0", -90.0: "strictly between -90 and 90"}.get(low, "finite")
+            raise ConfigError(f"{label} must be a number {bounds}, got {value!r}", "trim condition")
     unit = aircraft.units.get("length", "m")
     if unit not in _KNOT:
         raise ConfigError(f"units.length must be m or ft to convert knots, got {unit!r}",
@@ -87,7 +97,10 @@ def linearize_command(model_path, out_path=None, speed_kt: float = 0.0, climb_de
     """Trim and linearize a model file; save the LinearModel (``.npz``) when ``out_path``.
 
     ``nacelle_deg``: nacelle hinge angles by body name, deg (see :func:`trim_command`).
+    The output file is checked for writability before the trim starts (an ``OutputError``).
     """
+    if out_path is not None:
+        check_writable(out_path, location=f"--out {out_path}")
     aircraft = load_aircraft(model_path)
     _check_nacelles(aircraft, nacelle_deg)
     result = trim(aircraft, _condition(aircraft, speed_kt, climb_deg, turn_rate_deg_s,

@@ -74,6 +74,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Mapping, Sequence
@@ -88,7 +89,7 @@ from workbench.aircraft.blade_kinematics import (HUB_MOTION, cross, hub_motion_i
                                                  rotating_from_nonrotating)
 from workbench.aircraft.mbc import mbc_coordinate_names, mbc_matrices
 from workbench.config import check_keys, load_yaml, require, where
-from workbench.errors import ConfigError, ModelError, TrimError
+from workbench.errors import ConfigError, ModelError, TrimError, WorkbenchWarning
 from workbench.lti.linear_model import LinearModel
 
 CONTROLS = ("theta_0", "theta_1c", "theta_1s")
@@ -1202,6 +1203,14 @@ def load_rotor(path: str | Path) -> tuple[Rotor, dict]:
         raise ConfigError(exc.message, str(path)) from None
 
 
+#: Largest advance ratio an isolated-rotor trim accepts (``design rotor --mu``).
+MAX_ADVANCE_RATIO = 1.0
+#: Advance ratio above which the trim warns (reverse flow covers r/R < mu of the retreating blade;
+#: the model keeps sgn(U_T) in its blade forces, Eqns 2.107-2.109, but its quasi-steady airfoil
+#: data and Pitt-Peters inflow lose accuracy there).
+ADVANCE_RATIO_WARNING = 0.5
+
+
 def rotor_command(path: str | Path, thrust_lb: float | None = None,
                   collective_deg: float | None = None, mu: float = 0.0) -> dict:
     """Trim an isolated rotor from its YAML file (``design rotor ROTOR.yaml ...``).
@@ -1229,12 +1238,27 @@ def rotor_command(path: str | Path, thrust_lb: float | None = None,
     Raises
     ------
     ConfigError, TrimError
-        Bad file (located) or a trim that does not converge.
+        Bad file (located), an advance ratio outside [0, :data:`MAX_ADVANCE_RATIO`], or a trim
+        that does not converge (a :class:`WorkbenchWarning` above :data:`ADVANCE_RATIO_WARNING`).
     """
+    if not (isinstance(mu, (int, float)) and math.isfinite(mu) and 0.0 <= mu <= MAX_ADVANCE_RATIO):
+        raise ConfigError(f"advance ratio (--mu) must be a number in [0, {MAX_ADVANCE_RATIO:g}], got {mu!r}: "
+                          f"beyond mu = 1 the whole retreating blade is in reverse flow (a slowed-rotor "
+                          f"regime) for which this model's quasi-steady airfoil aerodynamics and "
+                          f"Pitt-Peters inflow are not meant", "command line")
+    for label, value, bound in (("--collective", collective_deg, 90.0), ("--thrust", thrust_lb, math.inf)):
+        if value is not None and not (math.isfinite(value) and abs(value) < bound):
+            raise ConfigError(f"{label} must be a finite number{' of magnitude below 90 deg' if bound < 1e9 else ''}, "
+                              f"got {value!r}", "command line")
     rotor, analysis = load_rotor(path)
     data = rotor.data
     if thrust_lb is not None and collective_deg is not None:
         raise ConfigError("give either --thrust or --collective, not both", str(path))
+    if mu > ADVANCE_RATIO_WARNING:
+        warnings.warn(WorkbenchWarning(f"{path}: advance ratio {mu:g} > {ADVANCE_RATIO_WARNING:g}: the reverse-flow "
+                                       f"region (r/R < mu on the retreating blade) is large; the quasi-steady airfoil "
+                                       f"aerodynamics and Pitt-Peters inflow are less accurate there: treat "
+                                       f"the trim as indicative"))
     hub = rotor.hub_motion(mu=mu, gravity=analysis["gravity"])
     norm = data.density * math.pi * data.radius**2 * (data.rotation_speed * data.radius) ** 2
     kwargs = dict(hub=hub, n_harmonics=analysis["n_harmonics"], n_azimuth=analysis["n_azimuth"])

@@ -780,8 +780,39 @@ def _condition_text(condition: TrimCondition) -> str:
             f"turn rate = {np.rad2deg(condition.turn_rate):g} deg/s")
 
 
+#: Largest blade pitch any trim may need, rad: beyond 90 deg a blade is feathered past edgewise
+#: and the blade-element model (small inflow angles, no reverse-pitch aerodynamics) has no meaning.
+MAX_BLADE_PITCH = np.pi / 2
+#: Largest pilot input a trim may need where the file declares no ``controls.limits`` for it,
+#: inches of stick (models whose ``units.stick`` is ``in``): no cockpit control travels a metre.
+MAX_STICK_TRAVEL_IN = 40.0
+#: The rotor actuators that are blade pitch angles (rad), by their last name component.
+_PITCH_ACTUATORS = ("theta_0", "theta_1c", "theta_1s")
+
+
 def _check_limits(aircraft, unknowns: dict, condition: TrimCondition) -> None:
+    """A trim is refused when it needs a pilot input beyond the file's ``controls.limits`` (or,
+    for an input without limits, beyond :data:`MAX_STICK_TRAVEL_IN`), or a blade pitch beyond
+    :data:`MAX_BLADE_PITCH` (a 1e12 kg fuselage "trims" at 9e9 in of collective otherwise)."""
+    mixing = aircraft.mixing
+    for actuator, gearing in (mixing.gains or {}).items():
+        if actuator.rsplit(".", 1)[-1] not in _PITCH_ACTUATORS:
+            continue
+        pitch = float(mixing.offsets.get(actuator, 0.0)) + sum(
+            float(k) * unknowns.get(u, 0.0) for u, k in gearing.items())
+        if not abs(pitch) <= MAX_BLADE_PITCH:
+            sticks = ", ".join(f"{u} = {unknowns[u]:.4g}" for u in gearing if u in unknowns)
+            raise TrimError(f"trim needs blade pitch {actuator} = {np.rad2deg(pitch):.4g} deg ({sticks}) "
+                            f"at {_condition_text(condition)}: beyond +-90 deg no rotor trims; check the "
+                            f"masses, the rotor data and the gearing", f"{aircraft.source}: field controls.mixing")
     limits = getattr(aircraft, "control_limits", {}) or {}
+    if aircraft.units.get("stick", "in") == "in":
+        for name in mixing.pilot_inputs:
+            if name in unknowns and name not in limits and not abs(unknowns[name]) <= MAX_STICK_TRAVEL_IN:
+                raise TrimError(f"trim needs {name} = {unknowns[name]:.4g} in at {_condition_text(condition)}: "
+                                f"beyond any stick's travel (+-{MAX_STICK_TRAVEL_IN:g} in; the file declares no "
+                                f"controls.limits.{name}); check the masses, the gearing and the condition",
+                                f"{aircraft.source}: field controls")
     for name, (low, high) in limits.items():
         if name in unknowns and not low <= unknowns[name] <= high:
             raise TrimError(f"trim needs {name} = {unknowns[name]:.4g}, beyond its range "

@@ -65,6 +65,11 @@ LOOP_CONVENTION = ("L is the loop transfer from the signal injected at the actua
 
 
 # ====================================================================== parsed architecture
+#: Condition number of I - D22 Gamma (the algebraic loop's matrix, module docstring) above which
+#: the loop counts as singular: beyond ~1e12 the closed loop's matrices lose all but ~4 digits.
+ALGEBRAIC_LOOP_MAX_CONDITION = 1e12
+
+
 @dataclass
 class _Use:
     """One entry of the diagonal gain matrix (a gain use)."""
@@ -735,12 +740,23 @@ class Architecture:
         A, B1, B2, C1, C2, D11, D12, D21, D22, outs = self._ss_parts()
         G = np.diag(gamma)
         M = np.eye(len(gamma)) - D22 @ G
-        if np.linalg.cond(M) > 1e12:
-            raise ArchitectureError("the algebraic loop is singular at these gains (I - D Gamma singular)",
-                                    self.name)
+        condition = np.linalg.cond(M)
+        if not condition <= ALGEBRAIC_LOOP_MAX_CONDITION:
+            raise ArchitectureError(f"the algebraic loop is singular at these gains (I - D Gamma has condition "
+                                    f"number {condition:.3g}): {self._loop_gains_text(D22, gamma)}; keep "
+                                    f"these gains away from the values that close the loop at unit gain "
+                                    f"(narrow their bounds) or give the actuators dynamics", self.name)
         E = np.linalg.inv(M)
         GE = G @ E
         return (A + B2 @ GE @ C2, B1 + B2 @ GE @ D21, C1 + D12 @ GE @ C2, D11 + D12 @ GE @ D21, outs, E, G)
+
+    def _loop_gains_text(self, D22, gamma) -> str:
+        """The gains on the instantaneous (feedthrough) loops, with their values, for a message."""
+        on_loop = [k for k in range(len(self._uses))
+                   if gamma[k] != 0 and np.any(np.abs(D22[k]) > 0) and np.any(np.abs(D22[:, k]) > 0)]
+        names = [f"{self._uses[k].gain or self._uses[k].label} = {gamma[k] / (self._uses[k].scale or 1.0):.4g}"
+                 for k in on_loop]
+        return "gains on the loop: " + (", ".join(dict.fromkeys(names)) or "none identified")
 
     def closed_loop(self, gains=None) -> LinearModel:
         """The closed-loop state-space model at free gains ``gains`` (default: initial).

@@ -57,7 +57,7 @@ from typing import TYPE_CHECKING, Iterable, Mapping, Sequence
 
 import numpy as np
 
-from workbench.config import atomic_write
+from workbench.config import atomic_write, check_writable
 from workbench.control.architecture_definition import (CrossfeedDefinition, FeedbackDefinition,
                                                        InverseDefinition, NacelleDefinition)
 from workbench.control.blocks import Actuator, CommandModel, InversePlant, Notch, PadeDelay
@@ -502,13 +502,13 @@ def export_controller(architecture: "Architecture", gains, out_dir, sample_rate:
     Raises
     ------
     ConfigError
-        Unknown format, a sample rate too low for a notch, ``out_dir`` is a file.
+        Unknown format, a sample rate too low for a notch.
+    OutputError
+        ``out_dir`` or a file in it cannot be written (checked before the law is built).
     """
     if fmt not in EXPORT_FORMATS:
         raise ConfigError(f"unknown controller format {fmt!r} (formats: {', '.join(EXPORT_FORMATS)})", "format")
-    out = Path(out_dir)
-    if out.exists() and not out.is_dir():
-        raise ConfigError("output path exists and is not a folder", str(out))
+    out = check_writable(out_dir, folder=True)
     elements = architecture.controller_elements(gains)
     rates = [None] if sample_rate is None else [None, sample_rate]
     models: list[tuple[str, LinearModel]] = []
@@ -525,7 +525,8 @@ def export_controller(architecture: "Architecture", gains, out_dir, sample_rate:
             models.append((f"control_law_{axis}{suffix}", part.replace(metadata=meta)))
         for i, nac in enumerate(architecture.definition.nacelles):
             models.append((f"nacelle{i}{suffix}", nacelle_law(nac, i, rate)))
-    out.mkdir(parents=True, exist_ok=True)
+    for stem, _ in models:
+        check_writable(out / f"{stem}.{fmt}")
     paths = [atomic_write(out / "controller.json", json.dumps(elements, indent=2) + "\n")]
     paths += [write_model(model, out / f"{stem}.{fmt}") for stem, model in models]
     return paths

@@ -77,6 +77,11 @@ class GainDefinition:
                 raise ConfigError(f"initial value {self.initial} is outside the bounds [{lo}, {hi}]", self.where)
 
 
+#: Relative slack within which a given gain value counts as on its bound (a result written with
+#: 17 significant digits and read back lands within a few ulps of where the optimiser left it).
+BOUND_SLACK = 1e-12
+
+
 @dataclass(frozen=True)
 class GainTable:
     """All gains of a design: free, fixed and tied, and the affine map from the free ones.
@@ -132,10 +137,15 @@ class GainTable:
     def free_from_mapping(self, mapping: dict, source: str = "<gains>") -> np.ndarray:
         """Free-gain vector from ``{name: value}`` (missing free gains keep their initial value).
 
+        A value must lie inside the gain's bounds (the optimiser's iterates stay inside them, and
+        a spec is only promised to be evaluable there); a value within roundoff of a bound
+        (:data:`BOUND_SLACK` relative) is moved onto it.
+
         Raises
         ------
         ConfigError
-            A name is not a free gain of the design.
+            A name is not a free gain of the design; a value is not a finite number or lies
+            outside the gain's bounds.
         """
         out = self.initial.copy()
         for name, value in mapping.items():
@@ -146,7 +156,14 @@ class GainTable:
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 raise ConfigError(f"gain {name!r} must be a finite number, got {value!r}",
                                   where(mapping, name, source))
-            out[self.free.index(name)] = float(value)
+            k = self.free.index(name)
+            lo, hi = self.bounds[k]
+            slack = BOUND_SLACK * max(1.0, abs(float(value)))
+            if not lo - slack <= value <= hi + slack:
+                raise ConfigError(f"gain {name!r} = {value:g} is outside its bounds [{lo:g}, {hi:g}] "
+                                  f"(set at {self.where.get(name, 'the design file')}); widen the bounds "
+                                  f"there or give a value inside them", where(mapping, name, source))
+            out[k] = min(max(float(value), lo), hi)
         return out
 
 

@@ -157,6 +157,7 @@ class Design:
         Parameters
         ----------
         path : path-like
+            A ``result.json``, or the result folder holding one.
 
         Returns
         -------
@@ -166,11 +167,14 @@ class Design:
         Raises
         ------
         ConfigError
-            The file is unreadable, has no ``gains`` mapping, or names a gain that is not free.
+            The file is unreadable, has no ``gains`` mapping, names a gain that is not free, or
+            gives one a value that is not a finite number inside its bounds.
         """
         path = Path(path)
+        if path.is_dir():  # a result folder, as design report takes it
+            path = path / "result.json"
         try:
-            doc = json.loads(path.read_text())
+            doc = json.loads(path.read_text(encoding="utf-8"))
         except (OSError, ValueError) as exc:
             raise ConfigError(f"cannot read gains file ({exc})", str(path)) from None
         if not isinstance(doc, dict) or not isinstance(doc.get("gains"), dict):

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
+from workbench.config import check_writable
 from workbench.design.design import load_design
 from workbench.lti.linear_model import LinearModel
 
@@ -33,7 +34,14 @@ def export_loops(design_path, out_dir, gains=None) -> list[Path]:
     -------
     list of Path
         The files written.
+
+    Raises
+    ------
+    OutputError
+        The folder or one of the files cannot be written (checked before anything is computed
+        and again, per file, before anything is written).
     """
+    out_dir = check_writable(out_dir, folder=True)
     design = load_design(design_path)
     arch = design.architecture
     if gains is None:
@@ -55,6 +63,6 @@ def export_loops(design_path, out_dir, gains=None) -> list[Path]:
             models.append((f"command_{a}.npz", arch.loop_model("command", a, free)))
         models.append((f"disturbance_{a}.npz", arch.loop_model("disturbance", a, free)))
     models.append(("closed_loop.npz", arch.closed_loop(free)))
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
+    for fname, _ in models:
+        check_writable(out_dir / fname)
     return [model.save(out_dir / fname) for fname, model in models]

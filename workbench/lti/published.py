@@ -98,6 +98,9 @@ def load_model(name_or_path: str | os.PathLike) -> LinearModel:
         return read_model(path)
     if path.is_file():
         return model_from_yaml(path)
+    if path.is_dir():
+        raise ModelError(f"is a folder, not a model (give a published name or a "
+                         f"{', '.join(MODEL_SUFFIXES)} file)", text)
     candidate = models_dir() / f"{text}.yaml"
     if not candidate.exists():
         raise ModelError(f"unknown model {text!r} (known: {', '.join(list_models())}; or give a "

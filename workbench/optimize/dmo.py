@@ -58,11 +58,11 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 
-from workbench.config import atomic_write
+from workbench.config import atomic_write, check_writable
 from workbench.errors import ConfigError, SpecError
 
 MANIFEST_FORMAT = "workbench-dmo"
@@ -395,7 +395,7 @@ def default_dmo_dir(design) -> Path:
 
 def run_dmo(design_path, out_dir=None, steps: int | None = None, step_percent: float | None = None,
             start_percent: float | None = None, resume: bool = False, executor=None,
-            quiet: bool = True) -> DmoOutcome:
+            quiet: bool = True, also_writes: Sequence[str] = ()) -> DmoOutcome:
     """``design dmo``: run (or resume) a DMO and write its folder.
 
     Parameters
@@ -416,6 +416,9 @@ def run_dmo(design_path, out_dir=None, steps: int | None = None, step_percent: f
         it on a cluster.
     quiet : bool
         No progress display.
+    also_writes : sequence of str
+        Other files the caller will write into the output folder (``"report.html"``), checked
+        for writability before the first step.
 
     Returns
     -------
@@ -426,6 +429,8 @@ def run_dmo(design_path, out_dir=None, steps: int | None = None, step_percent: f
     ConfigError, SpecError
         Bad settings; an output folder holding a DMO without ``--resume``; ``--resume`` on a
         folder without a DMO or with another design's or settings' DMO. Nothing is written then.
+    OutputError
+        The output folder or one of its files cannot be written (checked before the first step).
     """
     from workbench.optimize.executors import SerialExecutor
     from workbench.optimize.result import read_result, write_result
@@ -437,8 +442,9 @@ def run_dmo(design_path, out_dir=None, steps: int | None = None, step_percent: f
     out = Path(out_dir) if out_dir is not None else default_dmo_dir(design)
     manifest = _manifest(design, settings, sha)
     manifest_path = out / "manifest.json"
-    if out.exists() and not out.is_dir():
-        raise ConfigError("output path exists and is not a folder", str(out))
+    check_writable(out, folder=True)
+    for name in ("manifest.json", "dmo.csv", *also_writes):
+        check_writable(out / name)
     if resume:
         if not manifest_path.exists():
             raise ConfigError("no DMO to resume here (no manifest.json); run without --resume", str(out))

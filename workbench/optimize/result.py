@@ -72,11 +72,18 @@ def read_result(path: str | Path) -> dict[str, Any]:
     if not path.exists():
         raise ConfigError("no result.json here (run `design run DESIGN.yaml` first)", str(path.parent))
     try:
-        data = json.loads(path.read_text())
+        data = json.loads(path.read_text(encoding="utf-8"))
     except json.JSONDecodeError as exc:
         raise ConfigError(f"not valid JSON ({exc.msg}, line {exc.lineno})", str(path)) from None
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"not UTF-8 text (byte 0x{exc.object[exc.start]:02x} at offset {exc.start})",
+                          str(path)) from None
+    except OSError as exc:
+        raise ConfigError(f"cannot read file ({exc.strerror})", str(path)) from None
     if not isinstance(data, dict) or data.get("format") != RESULT_FORMAT:
         raise ConfigError("not a workbench result file", str(path))
+    if not isinstance(data.get("design", {}), dict) or not isinstance(data.get("gains", {}), dict):
+        raise ConfigError("not a workbench result file ('design' and 'gains' must be mappings)", str(path))
     if data.get("format_version") != RESULT_FORMAT_VERSION:
         raise ConfigError(f"result format version {data.get('format_version')!r} is not "
                           f"{RESULT_FORMAT_VERSION}; re-run `design run` with this version", str(path))

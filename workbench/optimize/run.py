@@ -9,14 +9,17 @@ renders ``report.html`` from it). A failure before the end leaves no result file
 """
 from __future__ import annotations
 
+import os
 import sys
+import tempfile
 import time
 from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
 
-from workbench.errors import ConfigError
+from workbench.config import check_writable
+from workbench.errors import ConfigError, OutputError
 from workbench.design.design import Design, load_design
 from workbench.optimize.minimax import MinimaxOptions
 from workbench.optimize.result import versions, write_result
@@ -210,7 +213,7 @@ def result_document(design: Design, x: np.ndarray, result: MultiStageResult | No
 
 
 def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | None = None,
-               gains_file=None) -> tuple[Path, dict[str, Any]]:
+               gains_file=None, also_writes: Sequence[str] = ()) -> tuple[Path, dict[str, Any]]:
     """``design run``: load a design file, optimise and write ``result.json`` (the CLI then
     renders the report).
 
@@ -218,7 +221,7 @@ def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | No
     ----------
     path : path-like
         The design file.
-    out_dir, quiet, max_iterations, gains_file
+    out_dir, quiet, max_iterations, gains_file, also_writes
         See :func:`run`.
 
     Returns
@@ -227,11 +230,28 @@ def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | No
         The output folder and the result document.
     """
     t0 = time.perf_counter()
-    return run(load_design(path), out_dir, quiet, max_iterations, gains_file, started=t0)
+    if out_dir is not None:  # checked before the design is even loaded: fail in well under a second
+        check_output_folder(Path(out_dir), also_writes)
+    return run(load_design(path), out_dir, quiet, max_iterations, gains_file, started=t0,
+               also_writes=also_writes)
+
+
+def check_output_folder(out: Path, also_writes: Sequence[str] = ()) -> None:
+    """Check that ``result.json`` and each of ``also_writes`` can be written in ``out``.
+
+    Raises
+    ------
+    OutputError
+        Before any computation, if one of them cannot be.
+    """
+    check_writable(out, folder=True)
+    for name in ("result.json", *also_writes):
+        check_writable(out / name)
 
 
 def run(design: Design, out_dir=None, quiet: bool = True, max_iterations: int | None = None,
-        gains_file=None, started: float | None = None) -> tuple[Path, dict[str, Any]]:
+        gains_file=None, started: float | None = None,
+        also_writes: Sequence[str] = ()) -> tuple[Path, dict[str, Any]]:
     """Optimise a loaded design (hard -> soft -> summed) and write its ``result.json``.
 
     Parameters
@@ -248,15 +268,26 @@ def run(design: Design, out_dir=None, quiet: bool = True, max_iterations: int | 
         Start from the gains of a ``result.json`` instead of the file's initial gains.
     started : float, optional
         ``time.perf_counter()`` when loading began (the timings' setup share).
+    also_writes : sequence of str
+        Other files the caller will write into the output folder (``"report.html"``): checked
+        for writability with ``result.json`` before optimising.
 
     Returns
     -------
     (Path, dict)
         The output folder and the result document (written as ``result.json``; render it with
         :func:`workbench.report.write_report`).
+
+    Raises
+    ------
+    OutputError
+        Before optimising, if the output folder or one of its files cannot be written; after
+        optimising, if ``result.json`` could not be written after all (the result is then saved
+        in the working or temporary folder and the message says where).
     """
     t0 = time.perf_counter() if started is None else started
     out = Path(out_dir) if out_dir is not None else default_output_dir(design)
+    check_output_folder(out, also_writes)
     x_init, source = initial_point(design, gains_file)
     t1 = time.perf_counter()
     result = optimize_design(design, x_init, max_iterations=max_iterations, quiet=quiet)
@@ -279,8 +310,20 @@ def evaluate_design(path, gains_file=None) -> dict[str, Any]:
 
 
 def _write_outputs(out: Path, doc: dict[str, Any]) -> None:
-    if out.exists() and not out.is_dir():
-        raise ConfigError("output path exists and is not a folder", str(out))
-    write_result(out / "result.json", doc)
+    """Write ``result.json``; if that fails after all (the folder was removed or filled during
+    the run), the computed result is not lost: it is saved in the working folder, else the
+    temporary folder, and the error says where."""
+    try:
+        write_result(out / "result.json", doc)
+    except OutputError as exc:
+        name = f"{doc['design']['name']}.result.{os.getpid()}.json"
+        for folder in (Path.cwd(), Path(tempfile.gettempdir())):
+            try:
+                saved = write_result(folder / name, doc)
+            except OutputError:
+                continue
+            raise OutputError(f"{exc.message}; the result was saved to {saved} instead (rename it "
+                              f"result.json in a folder of its own for design report)", exc.location) from None
+        raise
 
 

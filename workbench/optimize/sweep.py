@@ -34,7 +34,7 @@ from typing import Any, Sequence
 import numpy as np
 import yaml
 
-from workbench.config import atomic_write, dump_yaml, load_yaml, plain, where
+from workbench.config import atomic_write, check_writable, dump_yaml, load_yaml, plain, where
 from workbench.design.design import load_design
 from workbench.design.plant_source import MODEL_FILE_SUFFIXES, resolve_input_path
 from workbench.design.spec_sets import resolve_set_path
@@ -457,8 +457,8 @@ def run_sweep(design_path, params: Sequence[str | tuple[str, Sequence[Any]]], ou
         raise ConfigError("give at least one --param PATH=v1,v2,...", "--param")
     points = sweep_points(parsed)
     out = Path(out_dir) if out_dir is not None else default_output_dir(base).parent / f"{base.name}_sweep"
-    if out.exists() and not out.is_dir():
-        raise ConfigError("output path exists and is not a folder", str(out))
+    check_writable(out, folder=True)
+    check_writable(out / "sweep.csv")
     # every point's file is checked in a scratch folder first, so a bad path writes nothing
     import tempfile
 

@@ -466,12 +466,14 @@ def collect(directory, label: str | None = None, load_design=None) -> DesignView
     if load_design is None:
         from workbench.design.design import load_design
     design = load_design(design_file)
-    gains = {k: float(v) for k, v in result.get("gains", {}).items()}
-    missing = [n for n in design.gain_names if n not in gains]
+    stored = result.get("gains")
+    missing = [n for n in design.gain_names if not isinstance(stored, dict) or n not in stored]
     if missing:
         raise WorkbenchError(f"the result has no value for gain(s) {', '.join(missing)} of the design "
                              "(the design file changed since the run; re-run `design run`)",
                              str(directory / "result.json"))
+    # every value a finite number inside the design's bounds (a located error otherwise)
+    gains = design.gains_dict(design.gains_from_file(directory / "result.json"))
     analysis = design_analysis(design, gains)
     view.axes = list(analysis.axes())
     specs = list(getattr(design, "specs", []) or [])

@@ -24,7 +24,7 @@ from typing import Sequence
 
 import numpy as np
 
-from workbench.config import atomic_write
+from workbench.config import atomic_write, check_writable
 from workbench.errors import WorkbenchError
 from workbench.report import plots as P
 from workbench.report.data import RMS_RANGE, DesignView, axis_rule_units, collect
@@ -501,9 +501,10 @@ def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = Non
     for d in dirs:
         if not d.exists():
             raise WorkbenchError("no such result directory", str(d))
-    views = [collect(d) for d in dirs]
-    page = render(views, started)
     if out is None:
         base = dirs[0] if dirs[0].is_dir() else dirs[0].parent
         out = base / ("report.html" if len(dirs) == 1 else "comparison.html")
+    check_writable(out)  # before the figures are rendered (seconds)
+    views = [collect(d) for d in dirs]
+    page = render(views, started)
     return atomic_write(out, page)

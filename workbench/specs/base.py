@@ -33,6 +33,16 @@ Derivatives
 whose paths carry no derivative falls back explicitly to central finite differences through
 ``Analysis.with_gains`` and reports ``"finite-difference"``.
 
+Not evaluable
+-------------
+At some gains inside the bounds a spec's measurement has no meaning (a step response that
+diverges has no first-order fit; a fit whose normal matrix is singular has no derivative). Its
+core then raises :class:`NotEvaluable` (a singular linear solve, ``numpy.linalg.LinAlgError``,
+counts as one) and :meth:`Spec.evaluate` returns a defined result instead of an exception: raw
+``{"not_evaluable": reason}``, normalized :data:`NOT_EVALUABLE` (Level 3), gradient zero. The
+optimiser treats it as a very bad value: a step into such gains is rejected, and a start there
+shows the spec, and why, in the result.
+
 Provenance
 ----------
 Every boundary parameter carries a provenance string: ``"D: ..."`` stated in the dissertation,
@@ -54,6 +64,9 @@ from workbench.specs import core
 SPEC_TYPES = ("hard", "soft", "summed", "check")
 #: Relative step of the explicit finite-difference fallback.
 FD_STEP = 1e-6
+#: Normalized value of a spec that is not evaluable at the gains (module docstring): Level 3,
+#: nine Level 2 widths beyond the Level 2/3 boundary, so that any evaluable design beats it.
+NOT_EVALUABLE = 10.0
 #: Normalized value given to a margin component with nothing to measure in its range (no
 #: crossing): a full Level 2 width inside Level 1.
 ABSENT_COMPONENT = -1.0
@@ -308,22 +321,50 @@ class Spec:
         """
         want_exact = gradient and self.exact_gradient
         try:
-            raw, normalized, plot_data, grad = self._evaluate(analysis, want_exact)
-        except _NoGradient:
-            raw, normalized, plot_data, grad = self._evaluate(analysis, False)
-        method = None
-        if gradient:
-            if grad is None:
-                grad = self.finite_difference_gradient(analysis)
-                method = "finite-difference"
-            else:
-                method = "exact"
-            grad = np.asarray(grad, dtype=float).reshape(-1)
+            try:
+                raw, normalized, plot_data, grad = self._evaluate(analysis, want_exact)
+            except _NoGradient:
+                raw, normalized, plot_data, grad = self._evaluate(analysis, False)
+            method = None
+            if gradient:
+                if grad is None:
+                    grad = self.finite_difference_gradient(analysis)
+                    method = "finite-difference"
+                else:
+                    method = "exact"
+                grad = np.asarray(grad, dtype=float).reshape(-1)
+        except (NotEvaluable, np.linalg.LinAlgError) as exc:
+            return self.not_evaluable(analysis, str(exc) or type(exc).__name__, gradient)
         normalized = float(normalized)
+        if math.isnan(normalized):
+            return self.not_evaluable(analysis, "the measurement is NaN at these gains", gradient)
         plot_data.setdefault("normalized", normalized)
         level = self.level_from_raw(raw)
         return SpecResult(self.name, self.axis, self.type, raw, normalized,
                           level_of(normalized) if level is None else level, plot_data, grad, method, self.variant)
+
+    def not_evaluable(self, analysis, reason: str, gradient: bool = False) -> SpecResult:
+        """The defined result of a spec that cannot be measured at these gains (module
+        docstring, "Not evaluable").
+
+        Parameters
+        ----------
+        analysis : Analysis
+            The design at one gain vector (for the gradient's size).
+        reason : str
+            Why, in a few words (shown in the result and the report).
+        gradient : bool
+            Attach a zero gradient.
+
+        Returns
+        -------
+        SpecResult
+            Level 3, normalized :data:`NOT_EVALUABLE`, raw ``{"not_evaluable": reason}``.
+        """
+        grad = np.zeros(len(analysis.gain_names)) if gradient else None
+        plot_data = {"not_evaluable": reason, "normalized": NOT_EVALUABLE}
+        return SpecResult(self.name, self.axis, self.type, {"not_evaluable": reason}, NOT_EVALUABLE, 3,
+                          plot_data, grad, "exact" if gradient else None, self.variant)
 
     def level_from_raw(self, raw) -> int | None:
         """The level decided on the raw value directly (exact at the boundaries, where the
@@ -365,7 +406,13 @@ class Spec:
         from workbench.specs import figures
 
         ax = figures.new_axes(ax)
-        self._plot(result, ax)
+        if "not_evaluable" in result.plot_data:
+            ax.text(0.5, 0.5, f"not evaluable at these gains:\n{result.plot_data['not_evaluable']}",
+                    ha="center", va="center", wrap=True, transform=ax.transAxes)
+            ax.set_xticks([])
+            ax.set_yticks([])
+        else:
+            self._plot(result, ax)
         figures.title(ax, self, result)
         return ax
 
@@ -427,6 +474,11 @@ def analysis_path(analysis, kind: str, axis: str, gradient: bool = False) -> cor
     return core.FrequencyFunction(evaluate=evaluate, evaluate_gradient=evaluate_gradient, exact=True,
                                   name=f"{kind} {axis}", grid_memo=grids,
                                   n_gains=len(analysis.gain_names))
+
+
+class NotEvaluable(Exception):
+    """A spec's measurement has no meaning at these gains (module docstring, "Not evaluable");
+    :meth:`Spec.evaluate` turns it into a defined Level 3 result."""
 
 
 class _NoGradient(Exception):

@@ -31,7 +31,8 @@ from scipy import optimize
 
 from workbench.errors import SpecError
 from workbench.specs import core, figures
-from workbench.specs.base import OneDimensionalSpec, Parameter, Spec, component, register, worst_component
+from workbench.specs.base import (NotEvaluable, OneDimensionalSpec, Parameter, Spec, component, register,
+                                  worst_component)
 
 _RANGE = Parameter((0.1, 10.0), "rad/s", "assumed: ADS-33E LOES fit range", "fit range", "range")
 
@@ -158,6 +159,8 @@ def first_order_step_fit(t, y, dy=None) -> dict:
     """
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
+    if not np.all(np.isfinite(y)) or np.max(np.abs(y)) > STEP_FIT_MAX_RESPONSE:
+        raise NotEvaluable("the step response diverges (no first-order fit)")
     yss = float(y[-1]) if abs(y[-1]) > 0 else float(np.max(np.abs(y)) or 1.0)
     best = None
     for T0 in (0.2, 1.0, 3.0):
@@ -173,8 +176,7 @@ def first_order_step_fit(t, y, dy=None) -> dict:
     for _ in range(10):
         m, J, Hm = _step_model(q, t)
         r = m - y
-        free = np.array([True, True, q[2] > 1e-10])
-        idx = np.nonzero(free)[0]
+        idx = _free_fit_parameters(q, t)
         Hqq = J.T @ J + np.einsum("i,ijk->jk", r, Hm)
         try:
             dq = np.linalg.solve(Hqq[np.ix_(idx, idx)], (J.T @ r)[idx])
@@ -197,14 +199,33 @@ def first_order_step_fit(t, y, dy=None) -> dict:
     if dy is not None:
         _, J, Hm = _step_model(q, t)
         Hqq = J.T @ J + np.einsum("i,ijk->jk", r, Hm)
-        free = np.array([True, True, q[2] > 1e-10])       # tau at its bound 0 stays there
-        idx = np.nonzero(free)[0]
+        idx = _free_fit_parameters(q, t)                   # a parameter on its bound stays there
         dq = np.zeros((3, dy.shape[1]))
+        H_free = Hqq[np.ix_(idx, idx)]
+        # the fit's optimum must be isolated for its parameters to have a derivative
+        if not np.all(np.isfinite(H_free)) or np.linalg.cond(H_free) > STEP_FIT_MAX_CONDITION:
+            raise NotEvaluable("the first-order step fit is degenerate at these gains (its normal "
+                               "matrix is singular: no derivative)")
         # d/dg (J' r) = Hqq dq - J' dy = 0
-        dq[idx] = np.linalg.solve(Hqq[np.ix_(idx, idx)], (J.T @ dy)[idx])
+        dq[idx] = np.linalg.solve(H_free, (J.T @ dy)[idx])
         out["gain_gradient"], out["time_constant_gradient"], out["delay_gradient"] = dq
         out["rise_time_gradient"] = dq[1] + dq[2]
     return out
+
+
+#: A step response larger than this (response units per unit step) has diverged: no fit.
+STEP_FIT_MAX_RESPONSE = 1e8
+#: Condition number of the fit's reduced normal matrix above which its optimum is not isolated
+#: (the implicit-function derivative would be roundoff): ~1/sqrt(eps) of double precision, squared
+#: by the normal equations.
+STEP_FIT_MAX_CONDITION = 1e14
+
+
+def _free_fit_parameters(q, t) -> np.ndarray:
+    """Indices of the fit parameters (K, T, tau) not held on a bound: T at its floor 1e-6 s and tau
+    at 0 or at the end of the window stay there (their derivative is zero)."""
+    free = np.array([True, q[1] > 2e-6, 1e-10 < q[2] < t[-1] - 1e-10])
+    return np.nonzero(free)[0]
 
 
 def _step_samples(model, t) -> np.ndarray:
