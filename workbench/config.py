@@ -377,20 +377,174 @@ def require(mapping: Any, key: str, kind: type | tuple[type, ...] | None = None,
 
 
 def check_keys(mapping: Any, allowed: Iterable[str], context: str = "<input>") -> None:
-    """Reject unknown keys (typos) with a located message listing the allowed ones."""
+    """Reject unknown keys (typos) with a located message listing the allowed ones (and a value
+    that is not a mapping at all)."""
     allowed = list(allowed)
+    if not isinstance(mapping, dict):
+        raise ConfigError(f"expected a mapping (fields: {', '.join(allowed)}), got "
+                          f"{type(mapping).__name__} {mapping!r}"[:300], where(mapping, None, context))
     for key in mapping:
         if key not in allowed:
             raise ConfigError(f"unknown field {key!r} (allowed: {', '.join(allowed)})",
                               where(mapping, key, context))
 
 
-def as_number(mapping: Any, key: Any, context: str = "<input>") -> float:
-    """``mapping[key]`` as a finite float, or a located :class:`ConfigError`."""
-    value = mapping[key]
+#: Marks a field without a default (required).
+REQUIRED = object()
+
+
+def _field(mapping: Any, key: Any, context: str, default: Any) -> Any:
+    """``mapping[key]``, the default when absent, or a located error (not a mapping; missing)."""
+    if not isinstance(mapping, dict):
+        raise ConfigError(f"expected a mapping with field {key!r}, got {type(mapping).__name__}",
+                          where(mapping, None, context))
+    if key not in mapping or mapping[key] is None and default is not REQUIRED:
+        if default is REQUIRED:
+            raise ConfigError(f"missing required field {key!r}", where(mapping, None, context))
+        return default
+    return mapping[key]
+
+
+def as_number(mapping: Any, key: Any, context: str = "<input>", default: Any = REQUIRED,
+              low: float = -math.inf, high: float = math.inf, open_low: bool = False) -> float:
+    """``mapping[key]`` as a finite float in ``[low, high]`` (``(low, high]`` with ``open_low``).
+
+    Parameters
+    ----------
+    mapping : mapping
+        A (preferably located) mapping.
+    key : str
+        The field.
+    context : str
+        Location used when ``mapping`` is not a located container.
+    default : float, optional
+        Value when the field is absent (or null); required without it.
+    low, high : float
+        Accepted range.
+    open_low : bool
+        Exclude ``low`` itself (``low=0, open_low=True``: a positive number).
+
+    Raises
+    ------
+    ConfigError
+        Located: missing, not a number, not finite, or out of range.
+    """
+    value = _field(mapping, key, context, default)
+    if value is default and default is not REQUIRED:
+        return default
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ConfigError(f"expected a finite number, got {value!r}", where(mapping, key, context))
+        raise ConfigError(f"expected a finite number, got {value!r}"[:200], where(mapping, key, context))
+    if not (low < value if open_low else low <= value) or not value <= high:
+        side = f"> {low:g}" if open_low else f">= {low:g}"
+        bounds = (f"{side} and <= {high:g}" if math.isfinite(high) and math.isfinite(low) else
+                  side if math.isfinite(low) else f"<= {high:g}")
+        raise ConfigError(f"expected a number {bounds}, got {value!r}", where(mapping, key, context))
     return float(value)
+
+
+def as_integer(mapping: Any, key: Any, context: str = "<input>", default: Any = REQUIRED,
+               low: float = -math.inf, high: float = math.inf) -> int:
+    """``mapping[key]`` as an integer in ``[low, high]`` (a count, an index).
+
+    Parameters
+    ----------
+    mapping : mapping
+        A (preferably located) mapping.
+    key : str
+        The field.
+    context : str
+        Location used when ``mapping`` is not a located container.
+    default : int, optional
+        Value when the field is absent (or null); required without it.
+    low, high : float
+        Accepted range; give ``high`` for every count that sizes a model, so that a hostile
+        value cannot make a load hang or exhaust memory.
+
+    Raises
+    ------
+    ConfigError
+        Located: missing, not an integer (``4.5``, ``true``, text), or out of range.
+    """
+    value = _field(mapping, key, context, default)
+    if value is default and default is not REQUIRED:
+        return default
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ConfigError(f"expected an integer, got {value!r}"[:200], where(mapping, key, context))
+    if not low <= value <= high:
+        bounds = (f">= {low:g} and <= {high:g}" if math.isfinite(high) and math.isfinite(low) else
+                  f">= {low:g}" if math.isfinite(low) else f"<= {high:g}")
+        raise ConfigError(f"expected an integer {bounds}, got {value!r}"[:200], where(mapping, key, context))
+    return int(value)
+
+
+def as_vector(mapping: Any, key: Any, length: int | None = None, context: str = "<input>",
+              default: Any = REQUIRED) -> tuple[float, ...]:
+    """``mapping[key]`` as a list of finite numbers (of ``length`` entries when given).
+
+    Raises
+    ------
+    ConfigError
+        Located: missing, not a list, an entry not a finite number, or the wrong length.
+    """
+    value = _field(mapping, key, context, default)
+    if value is default and default is not REQUIRED:
+        return default
+    size = f"{length} " if length is not None else ""
+    if (not isinstance(value, list) or (length is not None and len(value) != length)
+            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in value)):
+        raise ConfigError(f"expected a list of {size}finite numbers, got {value!r}"[:200], where(mapping, key, context))
+    return tuple(float(v) for v in value)
+
+
+def as_mapping(mapping: Any, key: Any, context: str = "<input>", default: Any = REQUIRED) -> dict:
+    """``mapping[key]`` as a mapping (an empty or null field gives ``default`` when one is given).
+
+    Raises
+    ------
+    ConfigError
+        Located: missing or not a mapping.
+    """
+    value = _field(mapping, key, context, default)
+    if value is default and default is not REQUIRED:
+        return default
+    if not isinstance(value, dict):
+        raise ConfigError(f"expected a mapping, got {type(value).__name__} {value!r}"[:200], where(mapping, key, context))
+    return value
+
+
+def as_text(mapping: Any, key: Any, context: str = "<input>", default: Any = REQUIRED,
+            choices: Iterable[str] | None = None) -> str:
+    """``mapping[key]`` as a non-empty string (one of ``choices`` when given).
+
+    Raises
+    ------
+    ConfigError
+        Located: missing, not a string, empty, or not one of the choices.
+    """
+    value = _field(mapping, key, context, default)
+    if value is default and default is not REQUIRED:
+        return default
+    if not isinstance(value, str) or not value:
+        raise ConfigError(f"expected a name (text), got {value!r}"[:200], where(mapping, key, context))
+    if choices is not None and value not in (choices := list(choices)):
+        raise ConfigError(f"expected one of {', '.join(choices)}, got {value!r}", where(mapping, key, context))
+    return value
+
+
+def as_text_list(mapping: Any, key: Any, context: str = "<input>", default: Any = REQUIRED) -> tuple[str, ...]:
+    """``mapping[key]`` as a list of non-empty strings.
+
+    Raises
+    ------
+    ConfigError
+        Located: missing, not a list, or an entry that is not a non-empty string.
+    """
+    value = _field(mapping, key, context, default)
+    if value is default and default is not REQUIRED:
+        return default
+    if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
+        raise ConfigError(f"expected a list of names, got {value!r}"[:200], where(mapping, key, context))
+    return tuple(value)
 
 
 def _name_max(folder: Path) -> int:

@@ -111,6 +111,30 @@ class _Block:
 
 
 # ---------------------------------------------------------------------- command models
+
+#: Physical ranges of block parameters (the design file's architecture): beyond them a value is a
+#: typo that would overflow the closed loop. Frequencies, rad/s: far above any structural or
+#: actuator mode of a rotorcraft (16 kHz).
+MAX_BLOCK_FREQUENCY = 1e5
+#: Damping ratios (a notch's or actuator's): heavily overdamped is ~10.
+MAX_BLOCK_DAMPING = 100.0
+#: Time constants and delays, s: longer than any flight.
+MAX_BLOCK_TIME = 1e4
+#: Gains of a block (command-model gain, inverse-plant gain, turbulence filter gain).
+MAX_BLOCK_GAIN = 1e6
+
+
+def _check_ranges(block: str, checks) -> None:
+    """Raise a located ArchitectureError for the first ``(label, value, low, high, low_inclusive)``
+    whose value is not a finite number in its range."""
+    for label, value, low, high, inclusive in checks:
+        ok = (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+              and (low <= value if inclusive else low < value) and value <= high)
+        if not ok:
+            side = ">=" if inclusive else ">"
+            raise ArchitectureError(f"{label} must be a number {side} {low:g} and <= {high:g}, got {value!r}",
+                                    f"block {block!r}")
+
 @dataclass(frozen=True)
 class CommandModel(_Block):
     """Command model of one axis: second order (ACAH, Eqn 6.1) or first order (Eqns 6.2-6.3).
@@ -144,6 +168,10 @@ class CommandModel(_Block):
     name: str = "cm"
 
     def __post_init__(self):
+        _check_ranges(self.name, [("gain", self.gain, -MAX_BLOCK_GAIN, MAX_BLOCK_GAIN, True),
+                                  ("natural_frequency", self.natural_frequency, 0.0, MAX_BLOCK_FREQUENCY, True),
+                                  ("damping", self.damping, 0.0, MAX_BLOCK_DAMPING, True),
+                                  ("time_constant", self.time_constant, 0.0, MAX_BLOCK_TIME, True)])
         if self.order == 2 and not (self.natural_frequency > 0 and self.damping > 0):
             raise ArchitectureError("ACAH command model needs natural_frequency > 0 and damping > 0",
                                     f"block {self.name!r}")
@@ -244,6 +272,7 @@ class PadeDelay(_Block):
     name: str = "delay"
 
     def __post_init__(self):
+        _check_ranges(self.name, [("time", self.time, 0.0, MAX_BLOCK_TIME, True)])
         if self.time < 0 or self.order < 1:
             raise ArchitectureError("delay time must be >= 0 and Pade order >= 1", f"block {self.name!r}")
 
@@ -299,6 +328,8 @@ class InversePlant(_Block):
     name: str = "inverse"
 
     def __post_init__(self):
+        _check_ranges(self.name, [("gain", self.gain, -MAX_BLOCK_GAIN, MAX_BLOCK_GAIN, True),
+                                  ("time_constant", self.time_constant, 0.0, MAX_BLOCK_TIME, True)])
         if self.gain == 0 or self.time_constant < 0:
             raise ArchitectureError("inverse plant needs a non-zero gain and time_constant >= 0",
                                     f"block {self.name!r}")
@@ -442,6 +473,9 @@ class Notch(_Block):
     name: str = "notch"
 
     def __post_init__(self):
+        _check_ranges(self.name, [("frequency", self.frequency, 0.0, MAX_BLOCK_FREQUENCY, False),
+                                  ("damping_num", self.damping_num, 0.0, MAX_BLOCK_DAMPING, True),
+                                  ("damping_den", self.damping_den, 0.0, MAX_BLOCK_DAMPING, False)])
         if not (self.frequency > 0 and self.damping_num >= 0 and self.damping_den > 0):
             raise ArchitectureError("notch needs frequency > 0, damping_num >= 0, damping_den > 0",
                                     f"block {self.name!r}")
@@ -660,6 +694,9 @@ class Actuator(_Block):
     name: str = "actuator"
 
     def __post_init__(self):
+        _check_ranges(self.name, [("natural_frequency_hz", self.natural_frequency_hz, 0.0,
+                                   MAX_BLOCK_FREQUENCY / (2 * np.pi), False),
+                                  ("damping", self.damping, 0.0, MAX_BLOCK_DAMPING, False)])
         if not (self.natural_frequency_hz > 0 and self.damping > 0):
             raise ArchitectureError("actuator needs natural_frequency_hz > 0 and damping > 0",
                                     f"block {self.name!r}")
@@ -781,6 +818,8 @@ class TurbulenceFilter(_Block):
     name: str = "ceti"
 
     def __post_init__(self):
+        _check_ranges(self.name, [("break_frequency", self.break_frequency, 0.0, MAX_BLOCK_FREQUENCY, False),
+                                  ("gain", self.gain, -MAX_BLOCK_GAIN, MAX_BLOCK_GAIN, True)])
         if not self.break_frequency > 0:
             raise ArchitectureError("turbulence break_frequency must be > 0", f"block {self.name!r}")
 

@@ -18,6 +18,10 @@ from workbench.config import where
 from workbench.errors import ArchitectureError, ConfigError
 
 GAIN_KINDS = ("free", "fixed", "tie")
+#: Largest magnitude of a gain's value, initial value or finite bound: gains are inches of stick
+#: or degrees per unit of a response (O(1e-3..1e2) in every published design); a value beyond
+#: this overflows the closed loop's matrices and is a typo.
+MAX_GAIN_MAGNITUDE = 1e6
 
 
 @dataclass(frozen=True)
@@ -60,6 +64,12 @@ class GainDefinition:
     where: str = "<gains>"
 
     def __post_init__(self):
+        for label, number in (("value", self.value), ("initial", self.initial), *(
+                ("bound", v) for v in (self.bounds or ()) if math.isfinite(v))):
+            if number is not None and not abs(number) <= MAX_GAIN_MAGNITUDE:
+                raise ConfigError(f"gain {label} {number!r} is beyond +-{MAX_GAIN_MAGNITUDE:g} (no loop of "
+                                  f"the workbench's models has a gain that large in its units; a typo?)",
+                                  self.where)
         if self.kind not in GAIN_KINDS:
             raise ConfigError(f"gain kind must be one of {', '.join(GAIN_KINDS)}, got {self.kind!r}", self.where)
         if self.kind == "fixed" and (self.value is None or not math.isfinite(self.value)):

@@ -98,6 +98,8 @@ def _entry_specs(entry: Any, idx: int, seq: Any, axes: set[str] | None) -> list[
     for label in labels:
         params = dict(common)
         own = per_axis.get(label, {}) or {}
+        if not isinstance(own, dict):
+            raise SpecError(f"per_axis.{label} must be a mapping of parameters", where(per_axis, label, loc))
         params.update(own)
         ploc = where(own, None, loc) if own else where(entry, "parameters", loc) if common else loc
         try:

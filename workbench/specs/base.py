@@ -60,8 +60,12 @@ import numpy as np
 
 from workbench.errors import SpecError
 from workbench.specs import core
+from workbench.specs.core import NotEvaluable
 
 SPEC_TYPES = ("hard", "soft", "summed", "check")
+#: Largest point count a spec parameter of kind ``count`` accepts (fit frequencies, step samples):
+#: far beyond any fit's need (defaults 30-501) and small enough that a typo cannot exhaust memory.
+MAX_SPEC_COUNT = 100_000
 #: Relative step of the explicit finite-difference fallback.
 FD_STEP = 1e-6
 #: Normalized value of a spec that is not evaluable at the gains (module docstring): Level 3,
@@ -106,7 +110,7 @@ class Parameter:
         What it is.
     kind : str
         ``"number"``, ``"range"`` (two numbers, rad/s), ``"choice:a|b"``, ``"text"``,
-        ``"number_or_null"``, ``"bool"``.
+        ``"number_or_null"``, ``"bool"``, ``"count"`` (a whole number, 2 to :data:`MAX_SPEC_COUNT`).
     """
 
     default: Any
@@ -170,7 +174,7 @@ def get_spec_class(name: str) -> type["Spec"]:
 
     try:
         return _REGISTRY[name]
-    except KeyError:
+    except (KeyError, TypeError):  # TypeError: a list or mapping where a name should be
         raise SpecError(f"unknown spec {name!r} (known: {', '.join(sorted(_REGISTRY))})") from None
 
 
@@ -251,6 +255,11 @@ class Spec:
                 return core.check_w_range(value)
             except SpecError as exc:
                 raise SpecError(f"parameter {key!r}: {exc.message}", self.location) from None
+        if kind == "count":
+            if (isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value)
+                    or value != int(value) or not 2 <= value <= MAX_SPEC_COUNT):
+                raise bad(f"a whole number from 2 to {MAX_SPEC_COUNT}")
+            return float(value)
         if kind in ("number", "number_or_null"):
             if value is None and kind == "number_or_null":
                 return None
@@ -474,11 +483,6 @@ def analysis_path(analysis, kind: str, axis: str, gradient: bool = False) -> cor
     return core.FrequencyFunction(evaluate=evaluate, evaluate_gradient=evaluate_gradient, exact=True,
                                   name=f"{kind} {axis}", grid_memo=grids,
                                   n_gains=len(analysis.gain_names))
-
-
-class NotEvaluable(Exception):
-    """A spec's measurement has no meaning at these gains (module docstring, "Not evaluable");
-    :meth:`Spec.evaluate` turns it into a defined Level 3 result."""
 
 
 class _NoGradient(Exception):

@@ -61,6 +61,12 @@ def wrap_pi(angle):
 
 
 # ---------------------------------------------------------------------------- sources
+class NotEvaluable(Exception):
+    """A spec's measurement has no meaning at these gains (a response that is not finite, a
+    diverging step, a degenerate fit); :meth:`workbench.specs.base.Spec.evaluate` turns it into
+    a defined Level 3 result ("Not evaluable" in :mod:`workbench.specs.base`)."""
+
+
 @dataclass
 class FrequencyFunction:
     """A SISO frequency response that can be evaluated (and differentiated) at any frequency.
@@ -505,6 +511,8 @@ def _maximize(f: FrequencyFunction, w, v, objective: Callable[[np.ndarray], np.n
     returns less than the best grid point.
     """
     ov = objective(v)
+    if not np.any(np.isfinite(ov)):
+        raise NotEvaluable(f"the {f.name or 'frequency response'} is not finite at these gains")
     i = int(np.nanargmax(ov))
     best_w, best = float(w[i]), float(ov[i])
     if not (f.exact and 0 < i < len(w) - 1):

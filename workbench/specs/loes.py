@@ -50,12 +50,12 @@ class FreHeH1(Spec):
         "delay_level12": Parameter(0.2, "s", "V: ADS-33E heave, tau_hdot <= 0.2 s (Level 1)", "Level 1/2 tau"),
         "delay_level23": Parameter(0.3, "s", "V: ADS-33E heave, tau_hdot <= 0.3 s (Level 2)", "Level 2/3 tau"),
         "w_range": _RANGE,
-        "n_points": Parameter(40.0, "", "assumed", "fit frequencies"),
+        "n_points": Parameter(40.0, "", "assumed", "fit frequencies", "count"),
         "fit": Parameter("frequency", "", "assumed: frequency-domain LOES over w_range; ADS-33E fits the "
                          "5 s step response (fit: time)", "fit domain", "choice:frequency|time"),
         "duration": Parameter(5.0, "s", "V: ADS-33E heave, first-order appearance for at least 5 s",
                               "time-domain fit length"),
-        "n_time_points": Parameter(501.0, "", "assumed: 0.01 s sampling over 5 s", "time-domain fit samples"),
+        "n_time_points": Parameter(501.0, "", "assumed: 0.01 s sampling over 5 s", "time-domain fit samples", "count"),
     }
 
     def validate(self):
@@ -106,7 +106,7 @@ class RisLoG1(OneDimensionalSpec):
         "level12": Parameter(5.0, "s", "assumed: RisLoG1 boundaries not found", "Level 1/2 rise time"),
         "level23": Parameter(10.0, "s", "assumed: RisLoG1 boundaries not found", "Level 2/3 rise time"),
         "w_range": Parameter((0.01, 10.0), "rad/s", "assumed: TRC fit range (slow response)", "fit range", "range"),
-        "n_points": Parameter(40.0, "", "assumed", "fit frequencies"),
+        "n_points": Parameter(40.0, "", "assumed", "fit frequencies", "count"),
     }
 
     def value(self, analysis, gradient):

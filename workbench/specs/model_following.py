@@ -26,7 +26,7 @@ class ModFoG2(OneDimensionalSpec):
         "level23": Parameter(200.0, "", "assumed: ModFoG2 boundaries not found", "Level 2/3 cost"),
         "w_range": Parameter((0.1, 10.0), "rad/s", "D: Table 6.1 footnote (10 rad/s; 4 rad/s flexible wing)",
                              "frequency range", "range"),
-        "n_points": Parameter(30.0, "", "assumed: CONDUIT's point count not found", "number of frequencies"),
+        "n_points": Parameter(30.0, "", "assumed: CONDUIT's point count not found", "number of frequencies", "count"),
     }
 
     def value(self, analysis, gradient):
