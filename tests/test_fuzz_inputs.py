@@ -16,6 +16,7 @@ import contextlib
 import io
 import json
 import math
+import os
 import shutil
 import signal
 import traceback
@@ -31,7 +32,8 @@ from workbench.cli import main
 ROOT = Path(__file__).resolve().parents[1]
 #: A case that runs longer than this is a failure (a hostile value must not make a command hang).
 CASE_TIMEOUT_S = 120
-import os
+#: Multiplies every example count (``FUZZ_SCALE=10 python -m pytest tests/test_fuzz_inputs.py``
+#: for a longer exploration; the committed counts are those below).
 SCALE = int(os.environ.get("FUZZ_SCALE", "1"))
 
 # Values a mutation puts in place of a node: non-finite, huge, tiny, negative, zero, other types.
@@ -65,17 +67,19 @@ def _replace(doc, path, value=None, delete=False):
 
 
 @st.composite
-def mutated_bytes(draw, original: str) -> bytes:
-    """One hostile variant of a YAML file's text."""
-    kind = draw(st.sampled_from(MUTATIONS))
+def mutated_bytes(draw, original: str, json_file: bool = False) -> bytes:
+    """One hostile variant of a YAML (or, with ``json_file``, a JSON) file's text."""
+    kind = draw(st.sampled_from([m for m in MUTATIONS if not (json_file and m == "tag")]))
     if kind in ("delete", "number", "retype"):
-        doc = yaml.safe_load(original)
+        doc = json.loads(original) if json_file else yaml.safe_load(original)
         paths = [p for p, _ in _nodes(doc) if p]
         path = paths[draw(st.integers(0, len(paths) - 1))]
         if kind == "delete":
             _replace(doc, path, delete=True)
         else:
             _replace(doc, path, draw(st.sampled_from(HOSTILE_NUMBERS if kind == "number" else OTHER_TYPES)))
+        if json_file:
+            return json.dumps(doc).encode()
         return yaml.safe_dump(doc, sort_keys=False, allow_unicode=True).encode()
     data = original.encode()
     if kind == "encoding":
@@ -135,10 +139,14 @@ def run_cli(argv: list[str], outputs: list[Path]) -> tuple[int, str]:
 
 @pytest.fixture(scope="module")
 def workspace(tmp_path_factory):
-    """A copy of the committed inputs (designs, specs, models) the mutated files replace."""
+    """A copy of the committed inputs (designs, specs, models) the mutated files replace, and a
+    result of the heave design (``results/heave/result.json``) for the result-file cases."""
     ws = tmp_path_factory.mktemp("fuzz")
     for folder in ("designs", "specs", "models"):
         shutil.copytree(ROOT / folder, ws / folder)
+    rc, text = run_cli(["run", str(ws / "designs/lctr_hover_heave.yaml"), "--max-iter", "1", "--no-report",
+                        "--quiet", "--out", str(ws / "results/heave")], [])
+    assert rc == 0, text
     return ws
 
 
@@ -148,7 +156,7 @@ class _Case:
     def __init__(self, workspace: Path, relative: str, log: dict, kind: str):
         self.ws, self.relative, self.log, self.kind = workspace, relative, log, kind
         self.target = workspace / relative
-        self.original = (ROOT / relative).read_bytes()
+        self.original = self.target.read_bytes()
         self.count = 0
 
     def __call__(self, data: bytes, commands) -> None:
@@ -194,14 +202,28 @@ def _rotor(path, out):
     return ["rotor", str(path), "--format", "json"], []
 
 
+def _evaluate_at_result(path, out):
+    return ["evaluate", str(path.parents[2] / "designs/lctr_hover_heave.yaml"), "--gains", str(path),
+            "--format", "json"], []
+
+
+def _report(path, out):
+    return ["report", str(path.parent), "--out", str(out / "report.html")], [out / "report.html"]
+
+
+def _dmo_one_step(path, out):
+    return ["dmo", str(path), "--steps", "1", "--no-report", "--quiet", "--out", str(out)], [out]
+
+
 def _design_using_spec_set(design: str):
     def make(path, out):
         return ["evaluate", str(path.parents[1] / "designs" / design), "--format", "json"], []
     return make
 
 
-def _fuzz(relative: str, kind: str, commands, examples: int):
-    """A hypothesis test of ``examples`` mutations of one committed file."""
+def _fuzz(relative: str, kind: str, commands, examples: int, slow: bool = False):
+    """A hypothesis test of ``examples`` mutations of one committed file (marked ``slow`` on
+    request)."""
 
     @settings(max_examples=examples * SCALE, derandomize=True, database=None, deadline=None,
               suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow,
@@ -210,9 +232,9 @@ def _fuzz(relative: str, kind: str, commands, examples: int):
     def test(workspace, fuzz_log, data):
         case = _Case(workspace, relative, fuzz_log, kind)
         original = case.original.decode()
-        case(data.draw(mutated_bytes(original), label=relative), commands)
+        case(data.draw(mutated_bytes(original, json_file=relative.endswith(".json")), label=relative), commands)
 
-    return test
+    return pytest.mark.slow(test) if slow else test
 
 
 # Default run: a fixed number of examples per file (the published-model designs, the spec sets,
@@ -231,5 +253,26 @@ for _p, _test in zip(sorted((ROOT / "models/published").glob("*.yaml")), test_fu
 del test_fuzz_published_models
 test_fuzz_rigid_point_force = _fuzz("models/examples/rigid_point_force.yaml", "aircraft", [_trim], 12)
 test_fuzz_rigid_aero = _fuzz("models/examples/rigid_aero.yaml", "aircraft", [_trim], 6)
+test_fuzz_result_file = _fuzz("results/heave/result.json", "result", [_evaluate_at_result], 15)
 test_fuzz_tiltrotor_rotor = _fuzz("models/rotors/tiltrotor_3blade.yaml", "rotor", [_rotor], 8)
 test_fuzz_articulated_rotor = _fuzz("models/rotors/articulated_demo.yaml", "rotor", [_rotor], 6)
+
+# Slow run (-m slow): ten times the examples of the fast files, and the files whose commands take
+# seconds per case (the 63-state full-order design, the LCTR2 and XV-15 aircraft, the rotor
+# aircraft examples).
+for _relative, _kind, _commands, _n in [
+        ("designs/lctr_hover_heave.yaml", "design", [_evaluate, _run_one_iteration], 300),
+        ("designs/lctr_hover_latdir.yaml", "design", [_evaluate, _run_one_iteration], 100),
+        ("designs/lctr_acah_full.yaml", "design", [_evaluate], 12),
+        ("specs/acah_hover.yaml", "spec set", [_spec_set, _design_using_spec_set("lctr_hover_heave.yaml")], 200),
+        ("models/published/hover_latdir_multibody.yaml", "linear model", [_model_show, _model_import], 100),
+        ("models/examples/rigid_point_force.yaml", "aircraft", [_trim], 120),
+        ("models/examples/coaxial.yaml", "aircraft", [_trim], 25),
+        ("models/examples/tiltrotor_rotors.yaml", "aircraft", [_trim], 15),
+        ("models/examples/uh60a_helicopter.yaml", "aircraft", [_trim], 15),
+        ("models/xv15.yaml", "aircraft", [_trim], 12),
+        ("models/lctr2.yaml", "aircraft", [_trim], 8),
+        ("models/rotors/uh60a_main.yaml", "rotor", [_rotor], 40),
+        ("results/heave/result.json", "result", [_evaluate_at_result, _report], 25)]:
+    globals()[f"test_fuzz_slow_{Path(_relative).stem}"] = _fuzz(_relative, _kind, _commands, _n, slow=True)
+test_fuzz_slow_dmo = _fuzz("designs/lctr_hover_heave.yaml", "design", [_dmo_one_step], 15, slow=True)
