@@ -73,6 +73,10 @@ class AxisRanges:
     structural: tuple[float, float] = STRUCTURAL_RANGE
     low_zone: tuple[float, float, str] = LOW_ZONE
     structural_zone: tuple[float, float, str] = STRUCTURAL_ZONE
+    #: Edge-rule bands (dB) of the two ranges: the margin specs' Level 1/2 gain margins
+    #: (:mod:`workbench.specs.ranges`), so the key figures see the crossings the specs see.
+    low_band: float = LOW_ZONE[0]
+    structural_band: float = STRUCTURAL_ZONE[0]
 
 
 @dataclass
@@ -108,6 +112,14 @@ class DesignView:
     spec_windows : list
         ``(spec id, spec, SpecResult)`` for the spec windows.
     dmo : pandas.DataFrame or None
+    dmo_spec_labels : dict
+        DMO spec key -> :class:`workbench.report.plots.DmoSpecLabel` (the spec library's
+        description, the requirement's units, strain RMS or not).
+    dmo_structural_gains : list of str
+        Gains of the design that act only in structural feedback paths.
+    dmo_outcome : dict or None
+        The ``dmo.outcome`` record of ``result.json`` (:mod:`workbench.optimize.dmo`): whether
+        the DMO reached its own end (Pareto-optimal step) or stopped first (best so far).
     architecture_text : str
         The design's ``architecture:`` section as YAML.
     notes : list of str
@@ -128,6 +140,9 @@ class DesignView:
     key_figures: dict = field(default_factory=dict)
     spec_windows: list = field(default_factory=list)
     dmo: Any = None
+    dmo_spec_labels: dict = field(default_factory=dict)
+    dmo_structural_gains: list = field(default_factory=list)
+    dmo_outcome: dict | None = None
     architecture_text: str = ""
     notes: list = field(default_factory=list)
 
@@ -167,6 +182,10 @@ def axis_ranges(specs, axis: str) -> AxisRanges:
             r.low = tuple(float(x) for x in w_range)
         if name in ("NicMgSt", "StbMgG2") and w_range is not None:
             r.structural = tuple(float(x) for x in w_range)
+        if name == "StbMgG1" and getattr(spec, "variant", None) is None:
+            r.low_band = float(_spec_param(spec, "gm_level12", r.low_band))
+        if name == "StbMgG2" and getattr(spec, "variant", None) is None:
+            r.structural_band = float(_spec_param(spec, "gm_level12", r.structural_band))
         if name in ("NicMgG1", "NicMgSt"):
             zone = (float(_spec_param(spec, "gm_level12", 6.0)), float(_spec_param(spec, "pm_level12", 45.0)),
                     str(_spec_param(spec, "shape", "ellipse")))
@@ -191,18 +210,26 @@ def _finite(x):
 def key_figures(analysis, axis: str, ranges: AxisRanges, available: set) -> dict:
     """Table 6.3-6.4 figures of one axis (see module docstring); None where undefined."""
     from workbench.specs import core
+    from workbench.specs import ranges as edge_rule
 
     out: dict[str, float | None] = {}
     if ("broken", axis) in available:
+        # the margin specs' own rule and convention (workbench.specs.ranges): the crossover
+        # CrsMnG2 reads, the crossings StbMgG1/G2 count, signed upper and lower gain margins
         L = _exact_path(analysis, "broken", axis)
-        low = core.stability_margins(L, ranges.low)
-        wc = low["crossover_frequencies"]
-        out["crossover"] = float(wc[0]) if wc.size else None
-        out["pm_rigid"] = _finite(low["phase_margin_deg"])
-        out["gm_rigid"] = _finite(low["gain_margin_db"])
-        st = core.stability_margins(L, ranges.structural)
-        out["pm_structural"] = _finite(st["phase_margin_deg"])
-        out["gm_structural"] = _finite(st["gain_margin_db"])
+        for label, w_range, band in (("rigid", ranges.low, ranges.low_band),
+                                     ("structural", ranges.structural, ranges.structural_band)):
+            m = edge_rule.range_margins(L, w_range, band)
+            if label == "rigid":
+                try:
+                    out["crossover"] = edge_rule.loop_crossover(L, m)[0]
+                except core.NotEvaluable:
+                    out["crossover"] = None
+            out[f"pm_{label}"] = _finite(m["phase_margin_deg"])
+            out[f"gm_{label}"] = _finite(m["gain_margin_db"])
+            out[f"gm_{label}_upper"] = _finite(m["gain_margin_upper_db"])
+            out[f"gm_{label}_lower"] = _finite(m["gain_margin_lower_db"])
+            out[f"margins_{label}"] = edge_rule.margin_text(m)
     if ("command", axis) in available:
         H = _exact_path(analysis, "command", axis)
         if axis in LOES_AXES:
@@ -520,7 +547,48 @@ def collect(directory, label: str | None = None, load_design=None) -> DesignView
             view.dmo = pd.read_csv(dmo_file)
         except (ValueError, OSError) as exc:
             raise WorkbenchError(f"cannot read the DMO table ({exc})", str(dmo_file)) from None
+        dmo_keys = [str(c).split(":", 1)[1] for c in view.dmo.columns if str(c).startswith("required:")]
+        view.dmo_spec_labels = dmo_spec_labels(specs, dmo_keys)
+        view.dmo_structural_gains = structural_gains(design)
+        record = result.get("dmo")
+        view.dmo_outcome = record.get("outcome") if isinstance(record, dict) else None
     return view
+
+
+def dmo_spec_labels(specs, keys) -> dict:
+    """DMO spec key -> :class:`workbench.report.plots.DmoSpecLabel` from the design's specs: the
+    spec library's description, the units of the Level 1/2 boundary (the ``required:`` column)
+    and whether it is a strain RMS (``RmsAcG1`` on the turbulence -> strain path)."""
+    from workbench.report.plots import DmoSpecLabel, dmo_spec_label
+
+    by_key = {getattr(s, "id", f"{s.name}.{s.axis}"): s for s in specs}
+    out = {}
+    for key in keys:
+        spec = by_key.get(key)
+        if spec is None:        # the design changed since the DMO: name it by its key
+            out[key] = dmo_spec_label(key)
+            continue
+        boundary = getattr(spec, "parameters", {}).get("level12")
+        params = getattr(spec, "params", {})
+        out[key] = DmoSpecLabel(str(getattr(spec, "description", "")), getattr(boundary, "unit", "") or "",
+                                "path" in params and params["path"] == "turbulence_strain")
+    return out
+
+
+def structural_gains(design) -> list[str]:
+    """Every gain of the design that moves only with free gains acting in structural feedback
+    paths only (``Architecture.is_structural_gain``)."""
+    arch = getattr(design, "architecture", None)
+    table = getattr(arch, "gain_table", None)
+    if table is None or not hasattr(arch, "is_structural_gain"):
+        return []
+    free = [arch.is_structural_gain(name) for name in table.free]
+    out = []
+    for i, name in enumerate(table.names):
+        uses = np.flatnonzero(np.asarray(table.J)[i] != 0)
+        if uses.size and all(free[j] for j in uses):
+            out.append(name)
+    return out
 
 
 def free_gains(design, gains: dict) -> np.ndarray:

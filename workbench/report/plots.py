@@ -95,6 +95,9 @@ class Curve:
         Matplotlib colour.
     linestyle : str
         Matplotlib line style.
+    legend_note : str, optional
+        Text the legend shows after the label instead of the margins the Bode figure would find on
+        the sampled curve itself (the report passes the specs' margins, in their convention).
     """
 
     label: str
@@ -102,6 +105,7 @@ class Curve:
     value: np.ndarray
     color: str = DESIGN_COLORS[0]
     linestyle: str = "-"
+    legend_note: str | None = None
 
     def __post_init__(self):
         w = np.asarray(self.w, dtype=float).ravel()
@@ -381,9 +385,12 @@ def bode(curves: Sequence[Curve], title: str = "", w_range=None, mark_margins: b
                 if m["crossover_frequencies"].size:
                     parts.append(f"ωc {m['phase_margin_frequency']:.3g} rad/s, "
                                  f"PM {m['phase_margin_deg']:.3g}°")
-                if math.isfinite(m["gain_margin_db"]):
-                    parts.append(f"GM {m['gain_margin_db']:.3g} dB")
-                if parts:
+                for key in ("gain_margin_upper", "gain_margin_lower"):
+                    if math.isfinite(m[f"{key}_db"]):
+                        parts.append(f"GM {m[f'{key}_db']:+.3g} dB @ {m[f'{key}_frequency']:.3g} rad/s")
+                if c.legend_note is not None:
+                    label = f"{c.label} ({c.legend_note})"
+                elif parts:
                     label = f"{c.label} ({'; '.join(parts)})"
                 for wc in m["crossover_frequencies"]:
                     p = float(np.interp(math.log(wc), np.log(cw.w), ph))
@@ -755,6 +762,7 @@ DMO_COLUMNS = {
     "step": "DMO step number (0 = nominal)",
     "margin_percent": "design margin of the step, % of the Level 2 width",
     "feasible": "every hard and soft spec Level 1 at this step (bool)",
+    "pareto": "the Pareto-optimal step of a DMO that reached its own end (bool)",
     "raw:<spec key>": "spec raw value (e.g. raw:RmsAcG1.strain_beam)",
     "normalized:<spec key>": "spec normalized value",
     "required:<spec key>": "the Level 1 requirement (raw units) of a DMO spec at this step",
@@ -776,25 +784,85 @@ def _step_axis(ax, df):
             ax.axvline(float(s), color="#d62728", linewidth=0.8, linestyle=":")
 
 
+@dataclass(frozen=True)
+class DmoSpecLabel:
+    """How the DMO figures and table name one of the DMO's specs (besides its key).
+
+    Attributes
+    ----------
+    description : str
+        The spec library's description (``"Disturbance rejection bandwidth"``).
+    unit : str
+        Units of its raw value and requirement (its Level 1/2 parameter's, ``"rad/s"``).
+    strain_rms : bool
+        A strain RMS (turbulence -> strain): drawn relative to step 0, as Fig. 6.7.
+    """
+
+    description: str = ""
+    unit: str = ""
+    strain_rms: bool = False
+
+
+def dmo_spec_label(key: str) -> DmoSpecLabel:
+    """The label of a DMO spec known by its key only: a strain RMS when it is an ``RmsAc``
+    spec on an output named like ``*strain*`` (the report passes the spec library's labels)."""
+    name, _, axis = key.partition(".")
+    return DmoSpecLabel(strain_rms=name.startswith("RmsAc") and "strain" in axis.lower())
+
+
+def dmo_moving_gains(df, rel_tol: float = 1e-6) -> list[str]:
+    """``gain:`` columns of a DMO table whose value changes over the steps (by more than
+    ``rel_tol`` of the larger of 1 and the gain's magnitude)."""
+    out = []
+    for col in _columns(df, "gain:"):
+        v = df[col].to_numpy(dtype=float)
+        v = v[np.isfinite(v)]
+        if v.size and float(np.ptp(v)) > rel_tol * max(1.0, float(np.max(np.abs(v)))):
+            out.append(col)
+    return out
+
+
+def dmo_value_label(keys: Sequence[str], labels: dict) -> tuple[str, bool]:
+    """Axis label of the DMO specs' values and whether they are drawn relative to step 0
+    (strain RMS as Fig. 6.7, and specs of different or unknown units); raw units otherwise."""
+    units = {labels[k].unit for k in keys}
+    if keys and all(labels[k].strain_rms for k in keys):
+        return "Strain RMS / step-0 RMS (-)", True
+    what = (labels[keys[0]].description or keys[0]) if len(keys) == 1 else "Requirement and achieved"
+    if len(units) != 1 or not next(iter(units)):
+        return f"{what} / step-0 value (-)", True
+    return f"{what} ({next(iter(units))})", False
+
+
 @_styled
-def dmo_figures(df, colors: Iterable[str] = DESIGN_COLORS) -> list[tuple[str, Figure]]:
-    """Figures 6.7-6.10 equivalents of a DMO sweep.
+def dmo_figures(df, colors: Iterable[str] = DESIGN_COLORS, spec_labels: dict | None = None,
+                structural_gains: Iterable[str] | None = None) -> list[tuple[str, Figure]]:
+    """Figures 6.7-6.10 equivalents of a DMO sweep, titled by the DMO's own specs.
 
     Reads the columns of :data:`DMO_COLUMNS`: design margin per step; each DMO spec's achieved
-    value (``raw:``) against its requirement (``required:``), both divided by the step-0
-    achieved value as in Fig. 6.7; the structural gains per step (``gain:`` columns whose name
-    contains ``str``; every gain if none does) as in Fig. 6.8; strain RMS against actuator RMS
-    (Fig. 6.9); structural mode damping per step (Fig. 6.10). Steps that were infeasible are
-    marked by dotted red lines.
+    value (``raw:``) against its requirement (``required:``), as in Fig. 6.7 relative to the
+    step-0 achieved value for a strain RMS (and for specs of different units), else in the
+    spec's units; the gains that move over the steps (Fig. 6.8; "structural" only when every
+    one of them is); the DMO specs' values against actuator RMS (Fig. 6.9); structural mode
+    damping per step (Fig. 6.10). Steps that were infeasible are marked by dotted red lines.
+    Every title names the DMO specs by key (the DMO specs are the ``required:`` columns).
 
     Parameters
     ----------
     df : pandas.DataFrame
         One row per step, sorted or not.
+    colors : iterable of str
+    spec_labels : dict, optional
+        DMO spec key -> :class:`DmoSpecLabel` (description and units from the spec library;
+        default :func:`dmo_spec_label` of the key).
+    structural_gains : iterable of str, optional
+        Names of the gains in structural feedback paths (default: names containing ``str``).
 
     Returns
     -------
     list of (title, Figure)
+        Titles ``"<subject> per step"`` and ``"<subject> vs actuator RMS"`` with the subject
+        ``"Strain RMS"`` for strain RMS specs, else the DMO spec keys.
     """
     if "step" not in df.columns:
         raise ValueError("a DMO table needs a 'step' column")
@@ -802,46 +870,60 @@ def dmo_figures(df, colors: Iterable[str] = DESIGN_COLORS) -> list[tuple[str, Fi
     colors = list(colors)
     out = []
     step = df["step"].to_numpy(dtype=float)
+    keys = [c.split(":", 1)[1] for c in _columns(df, "required:")]
+    labels = {k: (spec_labels or {}).get(k) or dmo_spec_label(k) for k in keys}
+    named = ", ".join(keys)
+    strain = bool(keys) and all(labels[k].strain_rms for k in keys)
+    subject = "Strain RMS" if strain else named
+    of_dmo = f"DMO of {named}" if keys else "DMO"
+    value_label, relative = dmo_value_label(keys, labels) if keys else ("", False)
+
+    def scale(key):
+        achieved = df.get(f"raw:{key}")
+        first = float(achieved.iloc[0]) if achieved is not None else float("nan")
+        return first if relative and math.isfinite(first) and first != 0 else 1.0
 
     if "margin_percent" in df.columns:
         fig, ax = new_figure((4.4, 3.0))
         ax.plot(step, df["margin_percent"].to_numpy(dtype=float), "o-", color=colors[0])
         ax.set_ylabel("Design margin (% of Level 2 width)")
         _step_axis(ax, df)
-        ax.set_title("Design margin per DMO step")
+        ax.set_title(f"Design margin per step\n{of_dmo}")
         out.append(("Design margin per step", fig))
 
-    required = _columns(df, "required:")
-    keys = [c.split(":", 1)[1] for c in required]
     if keys:
         fig, ax = new_figure((4.4, 3.2))
         for i, key in enumerate(keys):
-            achieved = df.get(f"raw:{key}")
-            ref = float(achieved.iloc[0]) if achieved is not None and float(achieved.iloc[0]) != 0 else 1.0
-            col = colors[i % len(colors)]
+            achieved, ref, col = df.get(f"raw:{key}"), scale(key), colors[i % len(colors)]
             ax.plot(step, df[f"required:{key}"].to_numpy(dtype=float) / ref, "--", color=col,
                     label=f"{key} required")
             if achieved is not None:
                 ax.plot(step, achieved.to_numpy(dtype=float) / ref, "o-", color=col,
                         label=f"{key} achieved")
-        ax.set_ylabel("Strain RMS / step-0 RMS (-)")
+        ax.set_ylabel(value_label)
         _step_axis(ax, df)
-        ax.set_title("Strain RMS requirement and achieved (Fig. 6.7)")
+        ax.set_title(f"{named}: requirement and achieved" + (" (Fig. 6.7)" if strain else ""))
         _legend(ax)
-        out.append(("Strain RMS per step", fig))
+        out.append((f"{subject} per step", fig))
 
     gains = _columns(df, "gain:")
-    structural = [g for g in gains if "str" in g.split(":", 1)[1].lower()] or gains
-    if structural:
+    moving = dmo_moving_gains(df)
+    structural = (set(structural_gains) if structural_gains is not None else
+                  {g.split(":", 1)[1] for g in gains if "str" in g.split(":", 1)[1].lower()})
+    all_structural = bool(moving) and all(g.split(":", 1)[1] in structural for g in moving)
+    if gains:
         fig, ax = new_figure((4.4, 3.2))
-        for i, g in enumerate(structural):
-            ax.plot(step, df[g].to_numpy(dtype=float), "o-", color=colors[i % len(colors)],
-                    label=g.split(":", 1)[1])
+        for i, g in enumerate(moving or gains):
+            name = g.split(":", 1)[1]
+            tag = " (structural)" if name in structural and not all_structural else ""
+            ax.plot(step, df[g].to_numpy(dtype=float), "o-", color=colors[i % len(colors)], label=name + tag)
         ax.set_ylabel("Gain value (gain units)")
         _step_axis(ax, df)
-        ax.set_title("Structural gains per step (Fig. 6.8)")
+        what = ("Structural gains" if all_structural else "Gains that move" if moving else
+                "Gains (none moved)")
+        ax.set_title(f"{what} per step" + (" (Fig. 6.8)" if all_structural else "") + f"\n{of_dmo}")
         _legend(ax)
-        out.append(("Structural gains per step", fig))
+        out.append((f"{'Structural gains' if all_structural else 'Gains'} per step", fig))
 
     act = _columns(df, "actuator_rms:")
     if act and keys:
@@ -850,16 +932,15 @@ def dmo_figures(df, colors: Iterable[str] = DESIGN_COLORS) -> list[tuple[str, Fi
             achieved = df.get(f"raw:{key}")
             if achieved is None:
                 continue
-            ref = float(achieved.iloc[0]) if float(achieved.iloc[0]) != 0 else 1.0
             for j, a in enumerate(act):
-                ax.plot(achieved.to_numpy(dtype=float) / ref, df[a].to_numpy(dtype=float), "o-",
+                ax.plot(achieved.to_numpy(dtype=float) / scale(key), df[a].to_numpy(dtype=float), "o-",
                         color=colors[(i * len(act) + j) % len(colors)],
                         label=f"{a.split(':', 1)[1]} vs {key}")
-        ax.set_xlabel("Strain RMS / step-0 RMS (-)")
+        ax.set_xlabel(value_label)
         ax.set_ylabel("Actuator RMS (actuator units)")
-        ax.set_title("Strain RMS vs actuator RMS (Fig. 6.9)")
+        ax.set_title(f"{named} vs actuator RMS" + (" (Fig. 6.9)" if strain else ""))
         _legend(ax)
-        out.append(("Strain RMS vs actuator RMS", fig))
+        out.append((f"{subject} vs actuator RMS", fig))
 
     damp = _columns(df, "damping:")
     if damp:
@@ -869,7 +950,7 @@ def dmo_figures(df, colors: Iterable[str] = DESIGN_COLORS) -> list[tuple[str, Fi
                     label=d.split(":", 1)[1])
         ax.set_ylabel("Damping ratio (-)")
         _step_axis(ax, df)
-        ax.set_title("Structural mode damping per step (Fig. 6.10)")
+        ax.set_title(f"Structural mode damping per step (Fig. 6.10)\n{of_dmo}")
         _legend(ax)
         out.append(("Structural mode damping per step", fig))
     return out

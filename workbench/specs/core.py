@@ -576,7 +576,10 @@ def stability_margins(L, w_range=DEFAULT_W_RANGE, gradient: bool = False,
         the same as the crossovers), ``gain_margins_db`` (one per phase crossover ``arg L = -180``:
         ``-20 log10 |L|``, negative when the gain must fall to reach instability),
         ``gain_margin_frequencies`` (rad/s), ``gain_margin_db`` / ``phase_margin_deg`` (the
-        smallest ``|margin|``, inf if none) and their frequencies.
+        smallest ``|margin|``, inf if none) and their frequencies, and the signed
+        ``gain_margin_upper_db`` (smallest positive margin: the gain may rise by it; inf if none)
+        and ``gain_margin_lower_db`` (negative margin closest to 0: the gain may fall by its
+        magnitude; -inf if none) with their ``*_frequency``.
     """
     f = frequency_function(L)
     w, v = f.grid(w_range, points_per_decade)
@@ -610,6 +613,16 @@ def stability_margins(L, w_range=DEFAULT_W_RANGE, gradient: bool = False,
     out["phase_margin_frequency"] = wc[i_pm] if pm else math.nan
     out["gain_margin_db"] = gm[i_gm] if gm else math.inf
     out["gain_margin_frequency"] = w180[i_gm] if gm else math.nan
+    # the one convention of every report: signed upper (gain may rise by) and lower (gain may fall
+    # by, negative) margins, the smallest of each, with their frequencies
+    ups = [k for k, g in enumerate(gm) if g > 0]
+    downs = [k for k, g in enumerate(gm) if g <= 0]
+    i_up = min(ups, key=lambda k: gm[k]) if ups else None
+    i_down = max(downs, key=lambda k: gm[k]) if downs else None
+    out["gain_margin_upper_db"] = gm[i_up] if ups else math.inf
+    out["gain_margin_upper_frequency"] = w180[i_up] if ups else math.nan
+    out["gain_margin_lower_db"] = gm[i_down] if downs else -math.inf
+    out["gain_margin_lower_frequency"] = w180[i_down] if downs else math.nan
     out["plot"] = {"w": w, "value": v}
     if gradient:
         ng = _n_gains(f)

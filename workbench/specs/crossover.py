@@ -7,16 +7,15 @@ CrsMnG2 Level boundaries are not published (hq_boundaries.md): Level 1/2 at the 
 ([D]), Level 2/3 assumed at half of it. CrsLnG1 normalizes the crossover between the design value
 (0) and twice it (1, assumed), so minimising it pulls the crossover down toward CrsMnG2's limit.
 
-The crossover is the lowest frequency in ``w_range`` where ``|L| = 1``; when ``|L| < 1`` over
-the whole range it is the range's low end, when ``|L| > 1`` its high end.
+The crossover is the loop's lowest gain crossover ``|L| = 1`` in the range the edge rule of
+:mod:`workbench.specs.ranges` evaluates (the same crossings StbMgG1 counts, so both agree); when
+the loop is below 0 dB over all of it, the nearest crossover below, wherever it lies (three
+decades down). It is never clamped to a range edge: a loop with no crossover in reach is not
+evaluable (Level 3, with the reason).
 """
 from __future__ import annotations
 
-import math
-
-import numpy as np
-
-from workbench.specs import core
+from workbench.specs import ranges
 from workbench.specs.base import OneDimensionalSpec, Parameter, register
 from workbench.specs.stability import margins
 
@@ -26,14 +25,11 @@ _RANGE = Parameter((0.1, 12.0), "rad/s", "D: rigid-body range of Fig. 6.51 (0.1-
 
 def _crossover(spec, analysis, gradient):
     m = margins(spec, analysis, "broken", gradient)
-    wc = m["crossover_frequencies"]
-    ng = len(analysis.gains)
     plot = {"w": m["plot"]["w"], "curve": m["plot"]["value"]}
-    if wc.size:
-        return float(wc[0]), (m["crossover_frequencies_gradient"][0] if gradient else None), plot
-    lo, hi = spec.params["w_range"]
-    mag = abs(m["plot"]["value"][0])
-    return (hi if mag > 1 else lo), (np.zeros(ng) if gradient else None), plot
+    L = spec.path(analysis, "broken", gradient=gradient)
+    wc, dwc, where = ranges.loop_crossover(L, m, gradient=gradient)
+    plot["crossover_where"] = where
+    return wc, dwc, plot
 
 
 def _per_axis(factor, note):

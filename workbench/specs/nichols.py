@@ -8,13 +8,17 @@ parameter ``shape``: ``"ellipse"`` (default, assumed: the smooth zone through (-
 and (-180, +- GM) that Fig. 6.12 shows) or ``"diamond"`` (straight lines through the same four
 points). The Level 2/3 zone is assumed half the size. Normalized: the ray rule of
 :func:`workbench.specs.core.nichols_margin` (0 on the Level 1/2 zone, 1 on the Level 2/3 zone).
+The curve is evaluated over the range the edge rule of :mod:`workbench.specs.ranges` gives with
+the zone's gain margin as band: beyond an upper edge until the curve has passed below the zone,
+below a lower edge while it is still within the zone's gain band (a curve beyond that cannot
+enter the zone).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from workbench.errors import SpecError
-from workbench.specs import core, figures
+from workbench.specs import core, figures, ranges
 from workbench.specs.base import Parameter, Spec, register
 
 _SHAPE = Parameter("ellipse", "", "assumed: CONDUIT zone outline not found; ellipse through "
@@ -35,10 +39,15 @@ class _NicholsSpec(Spec):
     def _evaluate(self, analysis, gradient):
         p = self.params
         L = self.path(analysis, p["path"], gradient=gradient)
-        out = core.nichols_margin(L, p["gm_level12"], p["pm_level12"], p["w_range"], shape=p["shape"],
+        rng = ranges.evaluated_range(L, p["w_range"], p["gm_level12"])
+        if rng.undecided:
+            raise core.NotEvaluable(f"the loop is still above -{p['gm_level12']:g} dB at {rng.evaluated[1]:.4g} "
+                                    f"rad/s, a decade beyond the range: it may still enter the zone")
+        out = core.nichols_margin(L, p["gm_level12"], p["pm_level12"], rng.evaluated, shape=p["shape"],
                                   level23=(p["gm_level23"], p["pm_level23"]), gradient=gradient)
-        raw = {"gauge": out["gauge"], "frequency": out["frequency"],
-               "phase_deg": out["phase_deg"] - 180.0, "gain_db": out["gain_db"]}
+        raw = {"gauge": out["gauge"], "frequency": out["frequency"], "where": rng.where(out["frequency"]),
+               "phase_deg": out["phase_deg"] - 180.0, "gain_db": out["gain_db"],
+               "evaluated_range": list(rng.evaluated)}
         plot = {"w": out["plot"]["w"], "curve": out["plot"]["value"], "raw": raw}
         return raw, out["normalized"], plot, out.get("normalized_gradient")
 

@@ -1,0 +1,203 @@
+"""The frequency range a spec evaluates: one rule for crossings at and beyond its edges.
+
+A frequency-range spec (StbMgG1/G2, NicMgG1/St, CrsMnG2, CrsLnG1) is written for a range of its
+plane (0.1-12 rad/s rigid body, 10-40 rad/s structural). A loop's crossings do not stop at those
+edges: a gain crossover at 12.2 rad/s belongs to the rigid-body loop as much as one at 11.9, and
+an optimiser must not be able to walk a crossover out of a range to dodge its margin. So each spec
+evaluates its range *extended* beyond an edge where the loop is still undecided there:
+
+- **upper edge** ``hi``: undecided while the loop gain is above ``-band`` dB (it has not yet fallen
+  clear below 0 dB: a gain crossover, or a phase crossing with less than ``band`` dB of gain
+  margin, may still follow). The evaluated range runs on to the first frequency where
+  ``20 log10 |L| <= -band``;
+- **lower edge** ``lo``: undecided while the loop gain is within ``band`` dB of 0 dB at the edge
+  (a crossing just below is as critical as one just inside); the evaluated range runs down while
+  ``|20 log10 |L|| < band``. A loop far below 0 dB at the lower edge crossed over before the
+  range began: that crossover belongs to a lower range (or to CrsMnG2, which searches for it),
+  not to this one;
+- ``band`` is the spec's Level 1/2 gain margin (6 dB rigid, 8 dB structural): beyond the point
+  where the gain is that far from 0 dB no crossing can make the margin worse than Level 1;
+- the search goes at most :data:`EDGE_SEARCH_DECADES` beyond an edge. A loop still above
+  ``-band`` dB at the end of the upper search has no crossover this spec can reach: the spec is
+  *not evaluable* there (Level 3 with that reason), never silently passed.
+
+Every crossing in the evaluated range counts for the spec, and each is reported with whether it
+lies inside the spec's own range or in the extension. A crossing never leaves the evaluated range
+while it can matter: crossings pass an extended edge only where the gain there is ``band`` dB from
+0 dB, i.e. where their gain margin equals the Level 1/2 value. The one documented step: when the
+loop gain at an edge moves through ``band`` dB the extension appears or vanishes, and the margin
+of a crossing in it appears or vanishes with it (both on the Level 1 side of the boundary).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from workbench.specs import core
+
+#: How far beyond an edge the loop is searched, decades.
+EDGE_SEARCH_DECADES = 1.0
+#: Scan density of the edge search, points per decade (the crossings themselves are then found
+#: and refined on the evaluated range by :func:`workbench.specs.core.stability_margins`).
+EDGE_POINTS_PER_DECADE = 200
+#: Band used where a spec has no gain-margin boundary of its own (CrsMnG2, CrsLnG1): the
+#: rigid-body Level 1/2 gain margin, 6 dB, so the crossover specs see the range StbMgG1 sees.
+DEFAULT_EDGE_BAND_DB = 6.0
+
+
+@dataclass(frozen=True)
+class EvaluatedRange:
+    """The range a spec evaluates after the edge rule (module docstring).
+
+    Attributes
+    ----------
+    spec_range : (float, float)
+        The spec's own ``w_range``, rad/s.
+    evaluated : (float, float)
+        The range evaluated, rad/s (equal to ``spec_range`` unless an edge was undecided).
+    band_db : float
+        Gain band of the rule, dB.
+    undecided : bool
+        The loop is still above ``-band_db`` dB at the end of the upper search: no crossover in
+        reach of the spec.
+    """
+
+    spec_range: tuple[float, float]
+    evaluated: tuple[float, float]
+    band_db: float
+    undecided: bool = False
+
+    def where(self, w: float) -> str:
+        """``"in range"``, ``"above range"`` or ``"below range"`` for a crossing at ``w`` rad/s."""
+        lo, hi = self.spec_range
+        return "below range" if w < lo else "above range" if w > hi else "in range"
+
+
+def evaluated_range(L, w_range, band_db: float = DEFAULT_EDGE_BAND_DB) -> EvaluatedRange:
+    """Apply the edge rule (module docstring) to a loop and a spec range.
+
+    Parameters
+    ----------
+    L : FrequencyFunction or anything :func:`workbench.specs.core.frequency_function` accepts
+        Loop transfer (negative feedback).
+    w_range : (float, float)
+        The spec's range, rad/s.
+    band_db : float
+        The rule's gain band, dB (the spec's Level 1/2 gain margin).
+
+    Returns
+    -------
+    EvaluatedRange
+    """
+    f = core.frequency_function(L)
+    lo, hi = core.check_w_range(w_range)
+    band = float(band_db)
+    gain_db = lambda w: core.DB_PER_NEPER * np.log(np.maximum(np.abs(f.value(np.asarray(w, dtype=float))), 1e-300))
+    edges = gain_db([lo, hi])
+    new_lo, new_hi, undecided = lo, hi, False
+    n = int(math.ceil(EDGE_SEARCH_DECADES * EDGE_POINTS_PER_DECADE)) + 1
+    if edges[1] > -band:
+        w = hi * np.logspace(0.0, EDGE_SEARCH_DECADES, n)
+        clear = np.nonzero(gain_db(w) <= -band)[0]
+        new_hi = float(w[clear[0]]) if clear.size else float(w[-1])
+        undecided = not clear.size
+    if abs(edges[0]) < band:
+        w = lo * np.logspace(0.0, -EDGE_SEARCH_DECADES, n)
+        clear = np.nonzero(np.abs(gain_db(w)) >= band)[0]
+        new_lo = float(w[clear[0]]) if clear.size else float(w[-1])
+    return EvaluatedRange((lo, hi), (new_lo, new_hi), band, undecided)
+
+
+def range_margins(L, w_range, band_db: float = DEFAULT_EDGE_BAND_DB, gradient: bool = False) -> dict:
+    """:func:`workbench.specs.core.stability_margins` over the range the edge rule evaluates.
+
+    Parameters
+    ----------
+    L : FrequencyFunction or anything :func:`workbench.specs.core.frequency_function` accepts
+        Loop transfer (negative feedback).
+    w_range : (float, float)
+        The spec's range, rad/s.
+    band_db : float
+        The rule's gain band, dB.
+    gradient : bool
+        Add the ``*_gradient`` keys of :func:`~workbench.specs.core.stability_margins`.
+
+    Returns
+    -------
+    dict
+        The margins dict, plus ``range`` (the :class:`EvaluatedRange`), and
+        ``phase_margin_where`` / ``gain_margin_upper_where`` / ``gain_margin_lower_where``
+        (``"in range"``, ``"above range"``, ``"below range"`` or None where there is no such
+        crossing).
+    """
+    f = core.frequency_function(L)
+    rng = evaluated_range(f, w_range, band_db)
+    out = core.stability_margins(f, rng.evaluated, gradient=gradient)
+    out["range"] = rng
+    for key in ("phase_margin", "gain_margin_upper", "gain_margin_lower", "gain_margin"):
+        w = out[f"{key}_frequency"]
+        out[f"{key}_where"] = rng.where(w) if math.isfinite(w) else None
+    return out
+
+
+def loop_crossover(L, margins: dict, floor_decades: float = 3.0, gradient: bool = False):
+    """The loop's crossover as the crossover specs and the key figures read it: the lowest gain
+    crossover of the evaluated range, else (the loop below 0 dB over all of it) the nearest one
+    below, searched ``floor_decades`` below the evaluated range.
+
+    Parameters
+    ----------
+    L : FrequencyFunction
+        Loop transfer.
+    margins : dict
+        :func:`range_margins` of the loop (its ``range`` and crossovers).
+    floor_decades : float
+        How far below the evaluated range to look, decades.
+    gradient : bool
+        Also return ``d crossover / d gains``.
+
+    Returns
+    -------
+    (float, ndarray or None, str)
+        Crossover (rad/s), its gradient (with ``gradient``), and where it lies relative to the
+        spec's range.
+
+    Raises
+    ------
+    NotEvaluable
+        The loop has no gain crossover in reach (above 0 dB beyond the upper search, or below
+        0 dB down to the floor).
+    """
+    rng = margins["range"]
+    if rng.undecided:
+        raise core.NotEvaluable(f"the loop is still above -{rng.band_db:g} dB at {rng.evaluated[1]:.4g} rad/s, "
+                                f"{EDGE_SEARCH_DECADES:g} decade beyond the range: no crossover in reach")
+    wc = margins["crossover_frequencies"]
+    if wc.size:
+        return (float(wc[0]), margins["crossover_frequencies_gradient"][0] if gradient else None,
+                rng.where(float(wc[0])))
+    lo = rng.evaluated[0]
+    below = core.stability_margins(L, (lo * 10.0 ** -floor_decades, lo), gradient=gradient)
+    wb = below["crossover_frequencies"]
+    if not wb.size:
+        raise core.NotEvaluable(f"the loop has no gain crossover from {lo * 10.0 ** -floor_decades:.3g} to "
+                                f"{rng.evaluated[1]:.4g} rad/s")
+    return float(wb[-1]), below["crossover_frequencies_gradient"][-1] if gradient else None, "below range"
+
+
+def margin_text(margins: dict) -> str:
+    """One line of a loop's margins in the workbench's one convention: the phase margin at the
+    governing crossover, and the signed upper and lower gain margins, each with its frequency
+    and where it lies (``"PM 52.1° @ 2.03 rad/s; GM +12.4 dB @ 9.1 rad/s, -32.3 dB @ 0.593 rad/s
+    (in range)"``)."""
+    parts = []
+    for key, label, unit, fmt in (("phase_margin", "PM", "°", "{:.3g}"), ("gain_margin_upper", "GM", " dB", "{:+.3g}"),
+                                  ("gain_margin_lower", "GM", " dB", "{:+.3g}")):
+        value = margins[f"{key}_deg" if key == "phase_margin" else f"{key}_db"]
+        if math.isfinite(value):
+            where = margins.get(f"{key}_where")
+            note = "" if where in (None, "in range") else f" ({where})"
+            parts.append(f"{label} {fmt.format(value)}{unit} @ {margins[f'{key}_frequency']:.3g} rad/s{note}")
+    return "; ".join(parts) if parts else "no crossing"
