@@ -47,7 +47,16 @@ architecture:
         - {signal: a_z_modal_sym, proportional: K_str_heave, pi_ratio: 10.0, integral_leak: 0.1}
 gains:
   K_hdot: {initial: 0.5, bounds: [0.0, 2.0], units: in/(ft/s)}
-  K_str_heave: {initial: -0.01, bounds: [-0.05, 0.05], units: in/(ft/s^2)}
+  # Start with the structural feedback engaged. From -0.01 the path to the optimum crosses gains
+  # where the beam-mode crossing (~8.5 rad/s) lies just below the 10 rad/s structural edge with
+  # the loop within 8 dB of 0 dB there, so the edge rule (workbench.specs.ranges) judges it by the
+  # structural 8 dB / 60 deg zone; the optimiser then stops in a local optimum with the beam-mode
+  # damping at 0.31 (EigDpG1.band_5_10 Level 2). From -0.03 it reaches K_str_heave = -0.0362,
+  # every hard and soft spec Level 1, where the beam-mode crossing sits at 7.1 rad/s (PM 61.6 deg)
+  # with the loop 8+ dB down at 10 rad/s. Judged by a 5-40 rad/s structural zone, that point
+  # would be Level 2 on NicMgSt (+0.11): the fixed PI ratio of Eqn 6.7 leaves two gains for five
+  # active requirements (a free structural integral gain reaches Level 1 either way).
+  K_str_heave: {initial: -0.03, bounds: [-0.05, 0.05], units: in/(ft/s^2)}
 specs:
   set: specs/acah_hover.yaml                # Table 6.1 (ACAH), heave axis
   override:

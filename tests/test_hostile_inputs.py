@@ -186,7 +186,9 @@ def test_a_result_that_cannot_be_written_after_optimising_is_saved_elsewhere(tmp
 def test_a_gain_inside_wide_bounds_gives_defined_spec_values_and_the_optimiser_recovers(tmp_path):
     """K_hdot = 50 in [0, 100] makes the heave loop unstable: FreHeH1's 5 s step response
     diverges, so the spec is 'not evaluable' (Level 3, normalized 10) rather than a crash; the
-    optimiser starts there and still ends with every hard and soft spec in Level 1."""
+    optimiser starts there and leaves it: every hard spec Level 1, FreHeH1 measured and Level 1,
+    K_hdot back near 0.5 (from this start it stops in the local optimum the design file describes,
+    the beam-mode damping EigDpG1.band_5_10 its only soft spec outside Level 1)."""
     design = _design_copy(tmp_path, ("K_hdot: {initial: 0.5, bounds: [0.0, 2.0]",
                                      "K_hdot: {initial: 50, bounds: [0.0, 100.0]"))
     rc, out, err = cli("evaluate", design, "--format", "json")
@@ -196,7 +198,10 @@ def test_a_gain_inside_wide_bounds_gives_defined_spec_values_and_the_optimiser_r
     rc, _, err = cli("run", design, "--out", tmp_path / "r", "--max-iter", "5", "--no-report", "--quiet")
     assert rc == 0, err
     result = json.loads((tmp_path / "r" / "result.json").read_text())
-    assert result["success"] and 0.0 <= result["gains"]["K_hdot"] <= 2.0, result["message"]
+    specs = {s["key"]: s for s in result["specs"]}
+    assert all(s["level"] == 1 for s in specs.values() if s["type"] == "hard"), result["message"]
+    assert specs["FreHeH1.heave"]["level"] == 1 and "not_evaluable" not in specs["FreHeH1.heave"]["raw"]
+    assert set(result["failing"]) <= {"EigDpG1.band_5_10"} and 0.3 <= result["gains"]["K_hdot"] <= 0.7
 
 
 @pytest.mark.parametrize("value, words", [(50.0, ["outside its bounds [0, 2]", "gains.K_hdot"]),

@@ -48,19 +48,16 @@ def _cmd_model_show(args) -> int:
             raise WorkbenchError("model has no elastic states to eliminate; name them with --eliminate",
                                  f"model {model.name!r}")
         model = model.quasi_static(elastic)
-    from workbench.lti import stability_derivatives
-    from workbench.lti.structural import derivative_rows
+    from workbench.lti.structural import derivative_row_labels, derivative_table
 
-    table = stability_derivatives(model, grouped=True)
-    # rows the derivative table leaves out (attitude kinematics, states not named like the
-    # LCTR2's): shown as the matrices A and B rather than dropped
-    covered = derivative_rows(model)
-    missing_rows = [s for s in model.states if s not in covered]
+    # every state equation, every state and input column: rows under their force/moment letter
+    # (or a mode's name) where the state names are the conventional ones, else d(<state>)/dt
+    table = derivative_table(model)
     modes = model.modes() if args.modes else None
     if args.format == "json":
         out = {"name": model.name, "states": list(model.states), "inputs": list(model.inputs),
                "outputs": list(model.outputs), "derivatives": table,
-               "rows_not_in_derivatives": missing_rows, "A": model.A.tolist(), "B": model.B.tolist(),
+               "row_labels": derivative_row_labels(model), "A": model.A.tolist(), "B": model.B.tolist(),
                "units": dict(model.units), "metadata": {k: v for k, v in model.metadata.items()}}
         if modes is not None:
             out["modes"] = modes.to_dict(orient="records")
@@ -69,30 +66,22 @@ def _cmd_model_show(args) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    console = Console(width=160)
     title = f"{model.name}: stability and control derivatives"
     if model.metadata.get("source"):
         title += f" ({model.metadata['source']})"
     tab = Table(title=title)
     tab.add_column("eqn")
-    cols = [c for c in list(model.states) + list(model.inputs) if any(c in e for e in table.values())]
+    cols = list(next(iter(table.values()), {}))
     for c in cols:
         tab.add_column(c, justify="right")
-    for row, entries in table.items():
-        tab.add_row(row, *("" if c not in entries else f"{entries[c]:.4g}" if entries[c] else "0" for c in cols))
+    cells = {row: [f"{entries[c]:.4g}" if entries[c] else "0" for c in cols] for row, entries in table.items()}
+    for row, texts in cells.items():
+        tab.add_row(row, *texts)
+    # wide enough that no cell wraps, however many states (a terminal then wraps the lines)
+    widths = [max([len(c)] + [len(t[k]) for t in cells.values()]) for k, c in enumerate(cols)]
+    console = Console(width=max(160, 4 + max(map(len, table), default=3) + sum(w + 3 for w in widths)))
     if table:
         console.print(tab)
-    if missing_rows:
-        if table:
-            console.print(f"rows not in the derivative table: {', '.join(missing_rows)}; the full matrices:")
-        for label, M, columns in (("A", model.A, model.states), ("B", model.B, model.inputs)):
-            mat = Table(title=f"{model.name}: {label}")
-            mat.add_column("d/dt")
-            for c in columns:
-                mat.add_column(c, justify="right")
-            for s, row in zip(model.states, M):
-                mat.add_row(s, *(f"{v:.4g}" if v else "0" for v in row))
-            console.print(mat)
     console.print(f"outputs: {', '.join(model.outputs)}")
     if modes is not None:
         mt = Table(title="modes")
@@ -165,18 +154,31 @@ def _spec_table(doc, title: str) -> None:
 
 
 def _cmd_run(args) -> int:
+    """``design run``: optimise, write result.json, render report.html; then the spec table and
+    the times: optimisation, and the whole command's wall time with its load and report shares
+    (result.json's ``timings`` hold all but the report's, which is known only after it is written)."""
+    import time
+
+    started = time.perf_counter()
     from workbench.optimize.run import run_design
 
     out, doc = run_design(args.design, out_dir=args.out, quiet=args.quiet or not sys.stderr.isatty(),
                           max_iterations=args.max_iter, gains_file=args.gains,
-                          also_writes=() if args.no_report else ("report.html",))
+                          also_writes=() if args.no_report else ("report.html",), started=started)
+    report_started = time.perf_counter()
     if not args.no_report:
         _report_after(out, "result.json")
+    finished = time.perf_counter()
     if not args.quiet:
         _spec_table(doc, f"{doc['design']['name']}: optimised")
         times = doc["timings"]
-        print(f"wrote {out / 'result.json'}" + ("" if args.no_report else f" and {out / 'report.html'}")
-              + f" ({times['total_s']:.1f} s)")
+        shares = [f"load {times['load_s']:.1f} s"]
+        if doc["initial_gains_source"] == "heuristic":   # it evaluates the loops: worth its own share
+            shares.append(f"initial gains {times['initial_s']:.1f} s")
+        if not args.no_report:
+            shares.append(f"report {finished - report_started:.1f} s")
+        print(f"wrote {out / 'result.json'}" + ("" if args.no_report else f" and {out / 'report.html'}"))
+        print(f"optimised in {times['optimize_s']:.1f} s; {finished - started:.1f} s in all ({', '.join(shares)})")
     return 0
 
 
@@ -207,7 +209,7 @@ def _cmd_evaluate(args) -> int:
 def _cmd_loops(args) -> int:
     from workbench.design import export_loops
 
-    paths = export_loops(args.design, args.out, gains=args.gains)
+    paths = export_loops(args.design, args.out, gains=args.gains, minimal=args.minimal)
     for path in paths:
         print(path)
     return 0
@@ -251,9 +253,12 @@ def _cmd_dmo(args) -> int:
         _report_after(outcome.directory, "dmo.csv")
     if not args.quiet:
         moved = ", ".join(f"{k} {v:+g} %" for k, v in outcome.moved_boundaries.items())
-        print(f"DMO start margins: {moved}")
-        print(f"{outcome.end_reason}; Pareto-optimal step: "
-              f"{'none' if outcome.pareto_step is None else outcome.pareto_step}")
+        meets = ", ".join(f"{k} up to {v:+.3g} %" for k, v in outcome.baseline_meets.items())
+        print(f"DMO start margins{' (auto: first step the baseline misses)' if outcome.auto_start else ''}: "
+              f"{moved}; the baseline meets {meets}")
+        # "Pareto-optimal" only for a DMO that reached its own end, not one --steps stopped
+        print(f"{outcome.end_reason}; {outcome.best_step_label}: "
+              f"{'none' if outcome.best_step is None else outcome.best_step}")
         print(f"wrote {outcome.directory / 'dmo.csv'} ({len(outcome.table)} steps, "
               f"{len([s for s in outcome.computed_steps if s >= 0])} computed now)")
     return 0
@@ -388,8 +393,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = model_sub.add_parser("list", help="list the published linear models")
     p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
     p.set_defaults(func=_cmd_model_list)
-    p = model_sub.add_parser("show", help="print a model's stability and control derivatives "
-                                          "(and A, B for rows they do not cover)")
+    p = model_sub.add_parser("show", help="print a model's stability and control derivatives: "
+                                          "every row and column of A and B")
     p.add_argument("model", metavar="NAME_OR_PATH",
                    help="published model name, or a .yaml/.yml/.mat/.npz model file")
     p.add_argument("--static-elastic", action="store_true",
@@ -424,11 +429,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--format", choices=("table", "json"), default="table", help="output format")
     p.set_defaults(func=_cmd_evaluate)
 
-    p = sub.add_parser("loops", help="export every analysed loop of a design as LinearModel .npz files")
+    p = sub.add_parser("loops", help="export every analysed loop of a design as LinearModel .npz files",
+                       description="Export every analysed loop of a design as LinearModel .npz files. By "
+                                   "default each is the full realisation: every state of the closed loop, "
+                                   "named, most of them unreachable or unseen on a single path. --minimal "
+                                   "writes the broken, command and disturbance loops as minimal "
+                                   "realisations instead (same transfer function, fewer states).")
     p.add_argument("design", metavar="DESIGN.yaml", help="the design file (docs/design_file.md)")
     p.add_argument("--gains", metavar="result.json", default=None,
                    help="close the loops with the gains of this result file (default: the design's initial gains)")
     p.add_argument("--out", metavar="DIR", required=True, help="folder the .npz files are written to")
+    p.add_argument("--minimal", action="store_true",
+                   help="write minimal realisations of the broken, command and disturbance loops (only "
+                        "their controllable and observable states, as minimal_1..; same frequency response, "
+                        "small enough for polynomial margin methods); closed_loop.npz stays full")
     p.set_defaults(func=_cmd_loops)
 
     p = sub.add_parser("export-controller", help="write the designed control law (per axis and in full) as "

@@ -50,8 +50,8 @@ def test_gain_used_but_not_defined(tmp_path):
 
 
 def test_tie_to_unknown_gain(tmp_path):
-    path, line = _write(tmp_path, "  K_str_heave: {initial: -0.01,",
-                        "  K_i_heave: {tie: K_hdt, ratio: 0.3}\n  K_str_heave: {initial: -0.01,")
+    path, line = _write(tmp_path, "  K_str_heave: {initial: -0.03,",
+                        "  K_i_heave: {tie: K_hdt, ratio: 0.3}\n  K_str_heave: {initial: -0.03,")
     with pytest.raises(ArchitectureError) as e:
         load_design(path)
     _check(e, path, line, ["tied to unknown gain 'K_hdt'"])

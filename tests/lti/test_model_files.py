@@ -304,11 +304,11 @@ def test_cli_show_lists_every_state_row_of_a_generic_model(tmp_path, capsys):
     src = _heli_yaml(tmp_path / "heli.yaml")
     assert main(["model", "show", str(src)]) == 0
     out = capsys.readouterr().out
-    row_labels = {line.split("│")[1].strip() for line in out.splitlines() if line.startswith("│")}
-    assert set(STATES) <= row_labels, out
-    assert "rows not in the derivative table: theta, phi" in out
+    row_labels = [line.split("│")[1].strip() for line in out.splitlines() if line.startswith("│")]
+    # u w q theta v p r phi: the force/moment letters, the attitudes' kinematics as d(.)/dt
+    assert row_labels == ["X", "Z", "M", "d(theta)/dt", "Y", "L", "N", "d(phi)/dt"], out
     assert main(["model", "show", str(src), "--format", "json"]) == 0
     doc = json.loads(capsys.readouterr().out)
-    assert doc["rows_not_in_derivatives"] == ["theta", "phi"]
     np.testing.assert_array_equal(doc["A"], A_HELI)
+    np.testing.assert_array_equal([[row[x] for x in STATES] for row in doc["derivatives"].values()], A_HELI)
     assert doc["derivatives"]["M"]["q"] == -1.4

@@ -69,7 +69,8 @@ class DmoSection:
     specs : tuple of str
         The specs whose Level 1 boundary is moved (``Name.axis``).
     step_percent, start_percent : float, optional
-        Margin step and first margin, % of each spec's Level 2 width.
+        Margin step and first margin, % of each spec's Level 2 width; ``start_percent`` may be
+        ``"auto"`` (checked, with the numbers, by ``workbench.optimize.dmo.dmo_settings``).
     steps : int, optional
     freeze_after : float or mapping of str to float, optional
         Margin (%) after which a spec's requirement stops moving.

@@ -497,8 +497,11 @@ FIELDS: tuple[Field, ...] = (
           "specs: [RmsAcG1.strain_beam]"),
     Field("dmo.step_percent", "number > 0", "% of the Level 2 width", _fmt(DMO_DEFAULTS["step_percent"]),
           "Boundary move per step (design dmo --step).", "step_percent: 10"),
-    Field("dmo.start_percent", "number", "% of the Level 2 width", _fmt(DMO_DEFAULTS["start_percent"]),
-          "Margin of the first step; negative loosens (design dmo --start).", "start_percent: -50"),
+    Field("dmo.start_percent", "number or auto", "% of the Level 2 width", _fmt(DMO_DEFAULTS["start_percent"]),
+          "Margin of the first step; negative loosens (design dmo --start, a number). auto: each DMO spec starts where "
+          "its boundary first binds, at the first whole step from 0 % whose requirement the baseline "
+          "(optimised at 0 %) misses, so no step repeats a margin the baseline already meets (capped at "
+          "freeze_after).", "start_percent: auto"),
     Field("dmo.steps", "int >= 1", "", _fmt(DMO_DEFAULTS["steps"]), "Most DMO steps (design dmo --steps).",
           "steps: 10"),
     Field("dmo.freeze_after", "number or {spec key: percent}", "%", "none",

@@ -1,5 +1,5 @@
 """Linear models: the named :class:`LinearModel`, fast frequency responses, model files in and out
-(generic state-space YAML, ``.mat``, ``.npz``), the published LCTR2 models and the
+(generic state-space YAML, ``.mat``, ``.npz``), minimal realisations, the published LCTR2 models and the
 structural-coupling tools of Chapter 5 of the dissertation."""
 from workbench.lti.frequency_response import FrequencyResponder, frequency_response
 from workbench.lti.linear_model import LinearModel
@@ -11,6 +11,9 @@ __all__ += ["load_model", "list_models", "models_dir"]
 from workbench.lti.model_files import read_model, write_model  # noqa: E402
 
 __all__ += ["read_model", "write_model"]
+from workbench.lti.minimal import minimal_realisation  # noqa: E402
+
+__all__ += ["minimal_realisation"]
 from workbench.lti.structural import (  # noqa: E402
     flex_factors,
     high_frequency_asymptote,

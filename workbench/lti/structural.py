@@ -43,7 +43,10 @@ Rows of rigid-body velocities take the force/moment letter (``u -> X``, ``v -> Y
 name or the input name: ``Lp``, ``Yv``, ``Leta``, ``Leta_dot``, ``Ldlat``, ``Ndped``. The rate
 row of a structural mode ``(X_dot, X)`` takes the prefix ``X_``: ``eta_v``, ``eta_p``,
 ``eta_dlat`` (the ``eta_v``, ``eta_p``, ``eta_delta`` of Eqn 5.32). Kinematic rows (``phi``,
-``eta``) and the gravity columns (``phi``, ``theta``, ``psi``) are not derivatives and are left out.
+``eta``) and the gravity columns (``phi``, ``theta``, ``psi``) are not derivatives and are left out
+of these names. :func:`derivative_table` (what ``design model show`` prints) has every row and
+column: the rows above under their letter (a mode's rate row under the mode's displacement name,
+``eta``), every other row as ``d(<state>)/dt``, and every state and input as a column.
 """
 from __future__ import annotations
 
@@ -57,7 +60,8 @@ from workbench.errors import ModelError, SignalError
 from workbench.lti.linear_model import LinearModel
 
 __all__ = [
-    "stability_derivatives", "with_derivatives", "flex_factors", "influence_coefficient", "to_mean_axis",
+    "stability_derivatives", "derivative_table", "derivative_row_labels", "with_derivatives", "flex_factors",
+    "influence_coefficient", "to_mean_axis",
     "to_hybrid_flexible", "to_decoupled", "high_frequency_asymptote", "structural_mode",
 ]
 
@@ -252,13 +256,14 @@ def stability_derivatives(model: LinearModel, controls: bool = True, grouped: bo
     return nested if grouped else flat
 
 
-def derivative_rows(model: LinearModel) -> tuple[str, ...]:
-    """The states whose equations :func:`stability_derivatives` accounts for.
+def derivative_row_labels(model: LinearModel) -> dict[str, str]:
+    """The label of every state's equation in :func:`derivative_table`.
 
-    Those are the rows it shows (a force letter, a structural-mode rate row) and the
-    displacement rows of the structural modes, which read exactly ``d(eta)/dt = eta_dot`` (so
-    leaving them out loses nothing). Any other row, such as an attitude's kinematics or a state
-    named unlike the LCTR2 models, is absent from the table: show ``A`` and ``B`` for it.
+    A rigid-body velocity's row takes its force/moment letter (``u -> X`` ... ``r -> N``), a
+    structural mode's rate row the mode's displacement name (``eta_dot -> eta``, as in
+    ``stability_derivatives(grouped=True)``), and every other row ``d(<state>)/dt``
+    (``phi -> d(phi)/dt``, ``x3 -> d(x3)/dt``); a conventional label already taken by an earlier
+    row falls back to the ``d(<state>)/dt`` form, so the labels are unique.
 
     Parameters
     ----------
@@ -266,11 +271,42 @@ def derivative_rows(model: LinearModel) -> tuple[str, ...]:
 
     Returns
     -------
-    tuple of str
-        State names, in state order.
+    dict
+        ``{state: label}`` in state order.
     """
-    displacements = set(_mode_pairs(model).values())
-    return tuple(s for s in model.states if s in displacements or _row_prefix(model, s) is not None)
+    labels: dict[str, str] = {}
+    for s in model.states:
+        prefix = _row_prefix(model, s)
+        label = prefix.rstrip("_") if prefix is not None else f"d({s})/dt"
+        labels[s] = f"d({s})/dt" if label in labels.values() else label
+    return labels
+
+
+def derivative_table(model: LinearModel) -> dict[str, dict[str, float]]:
+    """Every entry of ``A`` and ``B`` as a table of derivatives: one row per state equation.
+
+    Parameters
+    ----------
+    model : LinearModel
+
+    Returns
+    -------
+    dict
+        ``{row label: {column: value}}``: rows in state order, labelled by
+        :func:`derivative_row_labels` (``"L"``, ``"eta"``, ``"d(phi)/dt"``); columns every state
+        then every input, in model order (an input named like a state as ``"<name> (input)"``),
+        with the entry of ``A`` or ``B`` (units of the row's state per second per unit of the
+        column's signal). ``table["L"]["p"]`` is ``Lp`` of
+        :func:`stability_derivatives`; unlike that, the gravity columns and the kinematic rows
+        are here too.
+    """
+    table: dict[str, dict[str, float]] = {}
+    for i, label in enumerate(derivative_row_labels(model).values()):
+        row = {x: float(model.A[i, j]) for j, x in enumerate(model.states)}
+        row.update({u if u not in row else f"{u} (input)": float(model.B[i, j])
+                    for j, u in enumerate(model.inputs)})
+        table[label] = row
+    return table
 
 
 def with_derivatives(model: LinearModel, values: Mapping[str, float], name: str | None = None

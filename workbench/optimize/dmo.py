@@ -18,7 +18,7 @@ Level 1/2 boundary moved by one whole Level 2 width).
 The procedure:
 
 1. **Baseline.** One optimisation from the design's initial gains with the DMO specs at the start
-   margin (``start_percent``) and every other spec at its own boundary.
+   margin (``start_percent``; 0 for ``auto``) and every other spec at its own boundary.
 2. **Start margins.** If the baseline misses a soft spec, that spec's boundary is moved into
    Level 2 by the smallest whole number of DMO steps that contains the baseline value (for a DMO
    spec: its start margin lowered by that many steps; for any other soft spec: a fixed negative
@@ -26,6 +26,21 @@ The procedure:
    "feasible" keeps the meaning of [D] — every hard and soft spec Level 1 against the boundaries
    of the step — for a design that cannot meet every file boundary. The moved boundaries are the
    ``margin:<spec key>`` columns. Hard specs are never moved.
+
+   ``start_percent: auto`` starts each DMO spec where its boundary first binds instead: the
+   baseline (normalized value ``n``) meets every margin up to ``-100 n`` % (the requirement
+   ``normalized <= -m/100``), so steps below that only repeat the baseline. Each DMO spec then
+   starts at the smallest whole number of steps from 0 % (``k * step_percent``) whose
+   requirement the baseline does *not* meet, i.e. ``k = floor(-100 n / step_percent) + 1``
+   (for a baseline that misses the file's boundary, ``n > 0``, that is a margin inside Level 2
+   just above the baseline's value), capped at its ``freeze_after`` margin. No step is spent on
+   a margin the baseline already meets; the first step may therefore be infeasible, and then
+   the baseline (``baseline/result.json``) is the best design found. The default stays
+   ``start_percent: 0`` (the file's boundary; [D] chooses where a DMO starts, e.g. loosened into
+   Level 2 "to allow the structural gains to be active across the full design space").
+   :attr:`DmoOutcome.baseline_meets` gives ``-100 n`` of every DMO spec, whatever the start.
+   ``auto`` is written in the design file (or passed to :func:`run_dmo`); ``--start`` takes a
+   number, which overrides it.
 3. **Steps** ``0, 1, ...``: each warm-started from the gains of the last feasible step (the
    baseline for step 0). After a feasible step each DMO spec still being tightened moves one
    step on (``step_percent``); a spec reaching its ``freeze_after`` margin (percent; optional,
@@ -33,10 +48,14 @@ The procedure:
    that missed their requirement are frozen at the last margin they met and the step is retried
    with the others at the same margins; when every spec still being tightened missed it, or the
    step failed on other specs only, the DMO ends: that infeasible step is the last row, and the
-   last feasible one is marked ``pareto``. ``steps`` (``--steps``) limits the number of steps.
+   last feasible one is the Pareto-optimal design. ``steps`` (``--steps``) limits the number of
+   steps: a DMO stopped there, before its own end, has a *best design so far*, not a
+   Pareto-optimal one (:attr:`DmoOutcome.complete`, :func:`best_step_label`).
 
 Table (``dmo.csv``, one row per step, the columns ``workbench.report.plots.DMO_COLUMNS`` reads):
-``step``, ``margin_percent`` (of the specs being tightened), ``feasible``, ``pareto``; per DMO
+``step``, ``margin_percent`` (of the specs being tightened), ``feasible``, ``pareto`` (True on
+the Pareto-optimal step of a DMO that reached its own end; all False while it runs and when
+``--steps`` stopped it, whose best step so far is the last feasible one); per DMO
 spec ``required:<key>`` (raw units), ``margin:<key>`` (%) and ``tightened:<key>`` (False once
 frozen); ``margin:<key>`` of the other soft specs the start moved; then ``raw:``,
 ``normalized:``, ``gain:``, ``actuator_rms:`` and ``damping:`` columns
@@ -45,8 +64,10 @@ frozen); ``margin:<key>`` of the other soft specs the start moved; then ``raw:``
 Checkpoints (``DIR``): ``manifest.json`` (design name, SHA-256 of the design file, the DMO
 settings; it guards ``--resume``), ``baseline/result.json``, ``step_NNN/result.json`` (as
 ``design run`` writes, plus a ``dmo`` record: margins, feasibility, table row), ``dmo.csv`` (the
-table, rebuilt from the step records) and ``result.json`` (the Pareto-optimal step, for the
-report), each written atomically after every step. A step is complete when its ``result.json``
+table, rebuilt from the step records) and ``result.json`` (the Pareto-optimal step, or the best
+step so far, for the report; its ``dmo.outcome`` record says which: ``complete``, ``best_step``,
+``label``, ``end_reason``), each written atomically after every step. A step is complete when
+its ``result.json``
 exists; ``--resume`` replays the completed steps from their records (never recomputing one) and
 continues, so an interrupted and resumed DMO writes the same ``dmo.csv`` as an uninterrupted one.
 """
@@ -71,6 +92,8 @@ DEFAULT_STEPS = 30
 #: Columns that lead the DMO table, in order (then ``required:``/``margin:`` per spec, then
 #: the columns of :func:`workbench.optimize.sweep.design_row`).
 LEAD_COLUMNS = ("step", "margin_percent", "feasible", "pareto")
+#: ``start_percent`` value that starts each DMO spec where its boundary first binds.
+AUTO = "auto"
 
 
 @dataclass(frozen=True)
@@ -84,11 +107,15 @@ class DmoSettings:
     step_percent : float
         Boundary move per step, % of each spec's Level 2 width.
     start_percent : float
-        Margin of the first step, % (negative: loosened, into Level 2).
+        Margin of the first step, % (negative: loosened, into Level 2); with ``auto_start`` the
+        baseline's margin and the origin of the step grid (0).
     steps : int
         Most steps to run (may change on ``--resume``).
     freeze_after : dict
         Spec key -> margin (%) at which that spec stops being tightened.
+    auto_start : bool
+        ``start_percent: auto``: each DMO spec starts at the first whole step its baseline value
+        does not meet (module docstring, item 2).
     """
 
     specs: tuple[str, ...]
@@ -96,11 +123,12 @@ class DmoSettings:
     start_percent: float
     steps: int = DEFAULT_STEPS
     freeze_after: dict = field(default_factory=dict)
+    auto_start: bool = False
 
     def guarded(self) -> dict[str, Any]:
         """The settings a resumed DMO must share with the one it continues."""
         return {"specs": list(self.specs), "step_percent": self.step_percent,
-                "start_percent": self.start_percent,
+                "start_percent": AUTO if self.auto_start else self.start_percent,
                 "freeze_after": {k: self.freeze_after[k] for k in sorted(self.freeze_after)}}
 
 
@@ -113,14 +141,14 @@ def _number(value, loc: str, what: str, positive: bool = False) -> float:
 
 
 def dmo_settings(design, steps: int | None = None, step_percent: float | None = None,
-                 start_percent: float | None = None) -> DmoSettings:
+                 start_percent: float | str | None = None) -> DmoSettings:
     """The DMO settings of a design's ``dmo:`` section, command-line values winning.
 
     Parameters
     ----------
     design : Design
     steps, step_percent, start_percent : optional
-        ``--steps``, ``--step`` (%), ``--start`` (%).
+        ``--steps``, ``--step`` (%), ``--start`` (% or ``"auto"``).
 
     Returns
     -------
@@ -152,8 +180,11 @@ def dmo_settings(design, steps: int | None = None, step_percent: float | None = 
                    "dmo.step_percent", positive=True)
     start = start_percent if start_percent is not None else (
         section.start_percent if section.start_percent is not None else 0.0)
-    start = _number(start, "--start" if start_percent is not None else section.at("start_percent"),
-                    "dmo.start_percent")
+    start_loc = "--start" if start_percent is not None else section.at("start_percent")
+    auto_start = start == AUTO
+    if isinstance(start, str) and not auto_start:
+        raise ConfigError(f"dmo.start_percent must be a number or {AUTO}, got {start!r}", start_loc)
+    start = 0.0 if auto_start else _number(start, start_loc, "dmo.start_percent")
     n = steps if steps is not None else (section.steps if section.steps is not None else DEFAULT_STEPS)
     if isinstance(n, bool) or not isinstance(n, int) or n < 1:
         raise ConfigError(f"dmo.steps must be a whole number >= 1, got {n!r}",
@@ -169,7 +200,7 @@ def dmo_settings(design, steps: int | None = None, step_percent: float | None = 
                 caps[str(key)] = _number(value, loc, f"dmo.freeze_after.{key}")
         else:
             caps = {name: _number(caps_raw, loc, "dmo.freeze_after") for name in names}
-    return DmoSettings(tuple(names), step, start, int(n), caps)
+    return DmoSettings(tuple(names), step, start, int(n), caps, auto_start)
 
 
 # ---------------------------------------------------------------------------- worker
@@ -286,8 +317,30 @@ def _ceil_steps(value: float, step_fraction: float) -> int:
     return max(1, int(math.ceil(value / step_fraction - 1e-9)))
 
 
+def _first_unmet_count(settings: DmoSettings, key: str, normalized: float, where: str) -> int:
+    """Whole steps from the start margin to the first margin whose requirement
+    ``normalized + margin <= 0`` a design of value ``normalized`` misses (``start_percent:
+    auto``), capped at the last step within ``freeze_after``."""
+    if not math.isfinite(normalized):
+        raise SpecError(f"dmo.start_percent: {AUTO} needs a finite baseline value of {key}, got {normalized}; "
+                        "give the start margin as a number", where)
+
+    def met(count: int) -> bool:   # the margin as _State.margin computes it
+        return normalized + (settings.start_percent + count * settings.step_percent) / 100.0 <= 0.0
+
+    count = int(math.floor(-normalized * 100.0 / settings.step_percent)) + 1
+    if not met(count - 1):         # float rounding of the division, one step either way
+        count -= 1
+    elif met(count):
+        count += 1
+    cap = settings.freeze_after.get(key)
+    if cap is not None:
+        count = min(count, int(math.floor((cap - settings.start_percent) / settings.step_percent + 1e-9)))
+    return count
+
+
 def _initial_state(settings: DmoSettings, design, baseline_failing: dict[str, float],
-                   x_baseline: list[float]) -> _State:
+                   baseline_normalized: dict[str, float], x_baseline: list[float]) -> _State:
     """Start margins from the baseline (see module docstring, item 2)."""
     step_fraction = settings.step_percent / 100.0
     counts = {k: 0 for k in settings.specs}
@@ -300,7 +353,16 @@ def _initial_state(settings: DmoSettings, design, baseline_failing: dict[str, fl
             counts[key] = -n
         else:
             fixed[key] = -n * settings.step_percent / 100.0
+    if settings.auto_start:
+        where = design.file.dmo.at("start_percent")
+        counts = {k: _first_unmet_count(settings, k, baseline_normalized[k], where) for k in settings.specs}
     return _State(settings, counts, fixed, list(settings.specs), x_warm=list(x_baseline))
+
+
+def best_step_label(complete: bool) -> str:
+    """What the best step of a DMO is: ``"Pareto-optimal step"`` once the DMO reached its own
+    end, ``"best step so far"`` while it runs or when ``--steps`` stopped it first."""
+    return "Pareto-optimal step" if complete else "best step so far"
 
 
 # ---------------------------------------------------------------------------- driver
@@ -313,8 +375,11 @@ class DmoOutcome:
     directory : Path
     table : pandas.DataFrame
         ``dmo.csv``.
-    pareto_step : int or None
+    best_step : int or None
         The last feasible step (None: no step was feasible).
+    complete : bool
+        The DMO reached its own end (module docstring, item 3); False when ``steps`` stopped it
+        first, and then ``best_step`` is the best design so far, not the Pareto-optimal one.
     end_reason : str
         Why the DMO stopped (or that it stopped at ``steps``).
     computed_steps : list of int
@@ -322,14 +387,32 @@ class DmoOutcome:
     moved_boundaries : dict
         Spec key -> start margin, % (DMO specs) or fixed margin, % (other soft specs moved into
         Level 2 because the baseline missed them).
+    baseline_meets : dict
+        DMO spec key -> the largest margin the baseline meets, % of the Level 2 width
+        (``-100 x`` its normalized value): where that spec's boundary first binds.
+    auto_start : bool
+        The start margins are ``start_percent: auto``'s.
     """
 
     directory: Path
     table: Any
-    pareto_step: int | None
+    best_step: int | None
+    complete: bool
     end_reason: str
     computed_steps: list
     moved_boundaries: dict
+    baseline_meets: dict = field(default_factory=dict)
+    auto_start: bool = False
+
+    @property
+    def pareto_step(self) -> int | None:
+        """The Pareto-optimal step: ``best_step`` of a complete DMO, else None."""
+        return self.best_step if self.complete else None
+
+    @property
+    def best_step_label(self) -> str:
+        """``"Pareto-optimal step"`` or ``"best step so far"`` (:func:`best_step_label`)."""
+        return best_step_label(self.complete)
 
 
 def _manifest(design, settings: DmoSettings, sha: str) -> dict[str, Any]:
@@ -394,7 +477,7 @@ def default_dmo_dir(design) -> Path:
 
 
 def run_dmo(design_path, out_dir=None, steps: int | None = None, step_percent: float | None = None,
-            start_percent: float | None = None, resume: bool = False, executor=None,
+            start_percent: float | str | None = None, resume: bool = False, executor=None,
             quiet: bool = True, also_writes: Sequence[str] = ()) -> DmoOutcome:
     """``design dmo``: run (or resume) a DMO and write its folder.
 
@@ -407,7 +490,8 @@ def run_dmo(design_path, out_dir=None, steps: int | None = None, step_percent: f
     steps : int, optional
         Most steps (``--steps``; default the file's ``dmo.steps`` or 30).
     step_percent, start_percent : float, optional
-        ``--step``, ``--start`` in % of the Level 2 width (default: the file's).
+        ``--step``, ``--start`` in % of the Level 2 width (default: the file's);
+        ``start_percent`` may also be ``"auto"`` (module docstring, item 2).
     resume : bool
         Continue the DMO in ``out_dir`` (its manifest must match this design and settings).
     executor : Executor, optional
@@ -478,8 +562,19 @@ def run_dmo(design_path, out_dir=None, steps: int | None = None, step_percent: f
         computed.append(-1)
         note(f"baseline: {doc['message']}")
     x_base = [float(doc["gains"][n]) for n in design.gain_names]
-    state = _initial_state(settings, design, base_failing, x_base)
+    base_normalized = {row["key"]: float(row["normalized"]) for row in doc["specs"]
+                       if row["key"] in settings.specs}
+    state = _initial_state(settings, design, base_failing, base_normalized, x_base)
     moved = {**{k: state.percent(k) for k in settings.specs}, **{k: 100.0 * v for k, v in state.fixed.items()}}
+
+    def outcome_record() -> dict[str, Any]:
+        return {"complete": state.done, "best_step": state.pareto, "label": best_step_label(state.done),
+                "end_reason": state.end_reason or "running", "auto_start": settings.auto_start,
+                "start_margins": moved}
+
+    def write_top_result(doc: dict[str, Any]) -> None:
+        # a copy: the step's own record (step_NNN/result.json) keeps no outcome
+        write_result(out / "result.json", {**doc, "dmo": {**doc.get("dmo", {}), "outcome": outcome_record()}})
 
     rows: list[dict[str, Any]] = []
     step = 0
@@ -513,18 +608,26 @@ def run_dmo(design_path, out_dir=None, steps: int | None = None, step_percent: f
             last_doc = doc
             if success:
                 pareto_doc = doc
-            _write_table(out, rows, state.pareto)
-            write_result(out / "result.json", pareto_doc if pareto_doc is not None else last_doc)
+            _write_table(out, rows, state.pareto if state.done else None)
+            write_top_result(pareto_doc if pareto_doc is not None else last_doc)
             step += 1
     finally:
         if progress is not None:
             progress.stop()
     if not state.done:
-        state.end_reason = f"stopped after {settings.steps} steps (--steps); --resume with more continues"
+        state.end_reason = (f"stopped after {settings.steps} steps (--steps) before the DMO's own end; "
+                            "--resume with more continues")
+    elif state.pareto is None and settings.auto_start:
+        state.end_reason += ("; the baseline (baseline/result.json), which meets "
+                             + ", ".join(f"{k} up to {-100.0 * v:+.3g} %" for k, v in base_normalized.items())
+                             + ", is the best design found")
+    if rows:   # the final outcome (why it stopped) into the report's result
+        write_top_result(pareto_doc if pareto_doc is not None else last_doc)
     import pandas as pd
 
     table = pd.read_csv(out / "dmo.csv") if rows else pd.DataFrame(columns=list(LEAD_COLUMNS))
-    return DmoOutcome(out, table, state.pareto, state.end_reason, computed, moved)
+    return DmoOutcome(out, table, state.pareto, state.done, state.end_reason, computed, moved,
+                      {k: -100.0 * v for k, v in base_normalized.items()}, settings.auto_start)
 
 
 def _progress(quiet: bool):

@@ -8,7 +8,7 @@ Format (``format_version`` 1)::
                  "plant": str (model name or file), "axes": [str, ...]},
       "gains": {name: value, ...},                 # every gain, free, fixed and tied
       "free_gains": [name, ...], "fixed_gains": [name, ...], "tied_gains": {name: "expr"},
-      "initial_gains": {name: value}, "initial_gains_source": "yaml" | "lqr" | "heuristic" | "result",
+      "initial_gains": {name: value}, "initial_gains_source": "yaml" | "heuristic" | "result",
       "specs": [ {"name": "StbMgG1", "axis": "roll", "type": "hard", "key": "StbMgG1.roll",
                   "raw": {...} | float, "normalized": float, "level": 1 | 2 | 3,
                   "margin": float, "provenance": str, "gradient_method": str}, ... ],
@@ -18,7 +18,10 @@ Format (``format_version`` 1)::
       "controller": {...},                         # every realised element of the control law per
                                                    # axis (Architecture.controller_elements)
       "success": bool, "message": str, "failing": {spec key: normalized},
-      "timings": {"total_s": float, "setup_s": float, "optimize_s": float},
+      "timings": {"setup_s": float, "optimize_s": float, "total_s": float, ...},
+                                                   # wall-clock s; design run also writes load_s,
+                                                   # initial_s, result_s (optimize.run.run); the
+                                                   # report's time is printed, not stored
       "versions": {"workbench": str, "python": str, "numpy": str, "scipy": str,
                    "casadi": str, "control": str, "cvxpy": str}
     }

@@ -168,7 +168,22 @@ def optimize_design(design: Design, x0: np.ndarray | None = None, margins: Seque
 
 
 def initial_point(design: Design, gains_file: str | Path | None = None) -> tuple[np.ndarray, str]:
-    """Starting free gains and where they came from (``"yaml"``, ``"result"``, ``"heuristic"``)."""
+    """Starting free gains and where they came from.
+
+    Parameters
+    ----------
+    design : Design
+    gains_file : path-like, optional
+        A ``result.json`` (or its folder) whose gains to start from.
+
+    Returns
+    -------
+    (ndarray, str)
+        The free gains (in their units, in the order of ``design.gain_names``) and their source:
+        ``"result"`` (``gains_file``), ``"heuristic"`` (some gain has no ``initial:`` value, so
+        :func:`heuristic_initial_gains` sets those) or ``"yaml"`` (every initial value from the
+        design file). These three are the only sources.
+    """
     if gains_file is not None:
         return design.gains_from_file(gains_file), "result"
     missing = list(design.architecture.gain_table.missing_initial)
@@ -213,7 +228,8 @@ def result_document(design: Design, x: np.ndarray, result: MultiStageResult | No
 
 
 def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | None = None,
-               gains_file=None, also_writes: Sequence[str] = ()) -> tuple[Path, dict[str, Any]]:
+               gains_file=None, also_writes: Sequence[str] = (), started: float | None = None
+               ) -> tuple[Path, dict[str, Any]]:
     """``design run``: load a design file, optimise and write ``result.json`` (the CLI then
     renders the report).
 
@@ -223,17 +239,21 @@ def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | No
         The design file.
     out_dir, quiet, max_iterations, gains_file, also_writes
         See :func:`run`.
+    started : float, optional
+        ``time.perf_counter()`` when the command began (default: now), the start of the
+        ``load_s`` and ``total_s`` timings.
 
     Returns
     -------
     (Path, dict)
         The output folder and the result document.
     """
-    t0 = time.perf_counter()
+    t0 = time.perf_counter() if started is None else started
     if out_dir is not None:  # checked before the design is even loaded: fail in well under a second
         check_output_folder(Path(out_dir), also_writes)
-    return run(load_design(path), out_dir, quiet, max_iterations, gains_file, started=t0,
-               also_writes=also_writes)
+    design = load_design(path)
+    return run(design, out_dir, quiet, max_iterations, gains_file, started=t0,
+               also_writes=also_writes, load_seconds=time.perf_counter() - t0)
 
 
 def check_output_folder(out: Path, also_writes: Sequence[str] = ()) -> None:
@@ -250,9 +270,16 @@ def check_output_folder(out: Path, also_writes: Sequence[str] = ()) -> None:
 
 
 def run(design: Design, out_dir=None, quiet: bool = True, max_iterations: int | None = None,
-        gains_file=None, started: float | None = None,
-        also_writes: Sequence[str] = ()) -> tuple[Path, dict[str, Any]]:
+        gains_file=None, started: float | None = None, also_writes: Sequence[str] = (),
+        load_seconds: float | None = None) -> tuple[Path, dict[str, Any]]:
     """Optimise a loaded design (hard -> soft -> summed) and write its ``result.json``.
+
+    The result's ``timings`` (wall-clock seconds): ``load_s`` (loading the design: plant,
+    architecture, spec set; only when ``load_seconds`` is given), ``initial_s`` (choosing the
+    initial gains), ``setup_s`` (everything before optimising, from ``started``), ``optimize_s``
+    (the stages), ``result_s`` (the spec table at the final gains) and ``total_s`` (from
+    ``started`` to the result document, before it is written). The report is rendered after
+    ``result.json`` is written, so its time is not in the file: ``design run`` prints it.
 
     Parameters
     ----------
@@ -267,10 +294,13 @@ def run(design: Design, out_dir=None, quiet: bool = True, max_iterations: int | 
     gains_file : path-like, optional
         Start from the gains of a ``result.json`` instead of the file's initial gains.
     started : float, optional
-        ``time.perf_counter()`` when loading began (the timings' setup share).
+        ``time.perf_counter()`` when loading began (default: now; the start of ``setup_s`` and
+        ``total_s``).
     also_writes : sequence of str
         Other files the caller will write into the output folder (``"report.html"``): checked
         for writability with ``result.json`` before optimising.
+    load_seconds : float, optional
+        Time the caller spent loading ``design``, s (recorded as ``load_s``).
 
     Returns
     -------
@@ -288,13 +318,16 @@ def run(design: Design, out_dir=None, quiet: bool = True, max_iterations: int | 
     t0 = time.perf_counter() if started is None else started
     out = Path(out_dir) if out_dir is not None else default_output_dir(design)
     check_output_folder(out, also_writes)
+    t_initial = time.perf_counter()
     x_init, source = initial_point(design, gains_file)
     t1 = time.perf_counter()
     result = optimize_design(design, x_init, max_iterations=max_iterations, quiet=quiet)
     t2 = time.perf_counter()
-    timings = {"setup_s": t1 - t0, "optimize_s": t2 - t1}
+    timings = {} if load_seconds is None else {"load_s": float(load_seconds)}
+    timings.update({"initial_s": t1 - t_initial, "setup_s": t1 - t0, "optimize_s": t2 - t1})
     doc = result_document(design, result.x, result, x_init, source, timings)
-    doc["timings"]["total_s"] = time.perf_counter() - t0
+    t3 = time.perf_counter()
+    doc["timings"].update({"result_s": t3 - t2, "total_s": t3 - t0})
     _write_outputs(out, doc)
     return out, doc
 
