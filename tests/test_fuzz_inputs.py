@@ -239,23 +239,23 @@ def _fuzz(relative: str, kind: str, commands, examples: int, slow: bool = False)
 
 # Default run: a fixed number of examples per file (the published-model designs, the spec sets,
 # the published linear models, the fast aircraft examples, the rotors).
-test_fuzz_heave_design = _fuzz("designs/lctr_hover_heave.yaml", "design", [_evaluate, _run_one_iteration], 30)
-test_fuzz_latdir_design = _fuzz("designs/lctr_hover_latdir.yaml", "design", [_evaluate], 12)
+test_fuzz_heave_design = _fuzz("designs/lctr_hover_heave.yaml", "design", [_evaluate, _run_one_iteration], 80)
+test_fuzz_latdir_design = _fuzz("designs/lctr_hover_latdir.yaml", "design", [_evaluate], 30)
 test_fuzz_acah_spec_set = _fuzz("specs/acah_hover.yaml", "spec set",
-                                [_spec_set, _design_using_spec_set("lctr_hover_heave.yaml")], 20)
-test_fuzz_rigid_spec_set = _fuzz("specs/acah_hover_rigid.yaml", "spec set", [_spec_set], 10)
-test_fuzz_trc_spec_set = _fuzz("specs/trc_hover.yaml", "spec set", [_spec_set], 10)
+                                [_spec_set, _design_using_spec_set("lctr_hover_heave.yaml")], 40)
+test_fuzz_rigid_spec_set = _fuzz("specs/acah_hover_rigid.yaml", "spec set", [_spec_set], 20)
+test_fuzz_trc_spec_set = _fuzz("specs/trc_hover.yaml", "spec set", [_spec_set], 20)
 test_fuzz_published_models = [
-    _fuzz(f"models/published/{p.name}", "linear model", [_model_show, _model_import], 4)
+    _fuzz(f"models/published/{p.name}", "linear model", [_model_show, _model_import], 10)
     for p in sorted((ROOT / "models/published").glob("*.yaml"))]
 for _p, _test in zip(sorted((ROOT / "models/published").glob("*.yaml")), test_fuzz_published_models):
     globals()[f"test_fuzz_model_{_p.stem}"] = _test
 del test_fuzz_published_models
-test_fuzz_rigid_point_force = _fuzz("models/examples/rigid_point_force.yaml", "aircraft", [_trim], 12)
-test_fuzz_rigid_aero = _fuzz("models/examples/rigid_aero.yaml", "aircraft", [_trim], 6)
-test_fuzz_result_file = _fuzz("results/heave/result.json", "result", [_evaluate_at_result], 15)
-test_fuzz_tiltrotor_rotor = _fuzz("models/rotors/tiltrotor_3blade.yaml", "rotor", [_rotor], 8)
-test_fuzz_articulated_rotor = _fuzz("models/rotors/articulated_demo.yaml", "rotor", [_rotor], 6)
+test_fuzz_rigid_point_force = _fuzz("models/examples/rigid_point_force.yaml", "aircraft", [_trim], 40)
+test_fuzz_rigid_aero = _fuzz("models/examples/rigid_aero.yaml", "aircraft", [_trim], 20)
+test_fuzz_result_file = _fuzz("results/heave/result.json", "result", [_evaluate_at_result], 40)
+test_fuzz_tiltrotor_rotor = _fuzz("models/rotors/tiltrotor_3blade.yaml", "rotor", [_rotor], 20)
+test_fuzz_articulated_rotor = _fuzz("models/rotors/articulated_demo.yaml", "rotor", [_rotor], 15)
 
 # Slow run (-m slow): ten times the examples of the fast files, and the files whose commands take
 # seconds per case (the 63-state full-order design, the LCTR2 and XV-15 aircraft, the rotor
@@ -263,7 +263,7 @@ test_fuzz_articulated_rotor = _fuzz("models/rotors/articulated_demo.yaml", "roto
 for _relative, _kind, _commands, _n in [
         ("designs/lctr_hover_heave.yaml", "design", [_evaluate, _run_one_iteration], 300),
         ("designs/lctr_hover_latdir.yaml", "design", [_evaluate, _run_one_iteration], 100),
-        ("designs/lctr_acah_full.yaml", "design", [_evaluate], 12),
+        ("designs/lctr_acah_full.yaml", "design", [_evaluate], 30),
         ("specs/acah_hover.yaml", "spec set", [_spec_set, _design_using_spec_set("lctr_hover_heave.yaml")], 200),
         ("models/published/hover_latdir_multibody.yaml", "linear model", [_model_show, _model_import], 100),
         ("models/examples/rigid_point_force.yaml", "aircraft", [_trim], 120),
