@@ -31,15 +31,16 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from workbench.aircraft.assembly import Aircraft, Mixing
-from workbench.aircraft.tree import BodySpec, BodyTree, parse_rotations
-from workbench.config import check_keys, load_yaml, require, where
+from workbench.aircraft.rotor import MAX_GRAVITY
+from workbench.aircraft.tree import BodySpec, BodyTree, check_name, parse_rotations
+from workbench.config import (YamlMap, as_mapping, as_number, as_text, as_text_list, as_vector,
+                              check_keys, load_yaml, require, where)
 from workbench.errors import ConfigError
 
 KINDS = ("fuselage", "rigid", "wing", "nacelle", "surface", "rotor")
 _COMMON = ("name", "kind", "parent", "offset", "rotations", "station")
+_UNITS = ("length", "mass", "time", "angle", "force", "stick")
 
 
 def load_aircraft(path: str | Path) -> Aircraft:
@@ -69,71 +70,130 @@ def aircraft_from_mapping(doc: Any, source: str = "<input>") -> Aircraft:
     check_keys(doc, ("name", "description", "source", "units", "environment", "controls",
                      "bodies", "sensors", "trim"), source)
     entries = require(doc, "bodies", list, source)
-    specs = [_spec(entry, entries, k) for k, entry in enumerate(entries)]
+    specs = [_spec(entry, entries, k, source) for k, entry in enumerate(entries)]
     tree = BodyTree(specs)
-    env = doc.get("environment", {}) or {}
-    check_keys(env, ("gravity", "density"), source)
-    environment = {"gravity": float(env.get("gravity", 9.80665)),
-                   "density": float(env.get("density", 1.225))}
+    env = as_mapping(doc, "environment", source, default={})
+    at = where(doc, "environment", source)
+    check_keys(env, ("gravity", "density"), at)
+    environment = {"gravity": as_number(env, "gravity", at, default=9.80665, low=0.0, high=MAX_GRAVITY),
+                   "density": as_number(env, "density", at, default=1.225, low=0.0)}
     bodies = {spec.name: _body(spec, environment) for spec in specs}
-    controls = doc.get("controls", {}) or {}
-    check_keys(controls, ("pilot", "mixing", "offsets", "trim", "limits"), source)
-    pilot = tuple(controls.get("pilot", ("dlat", "dlon", "dcol", "dped")))
-    mixing = Mixing(pilot, dict(controls.get("mixing", {}) or {}),
-                    dict(controls.get("offsets", {}) or {}),
-                    tuple(controls["trim"]) if "trim" in controls else None)
-    sensors = []
-    for k, sensor in enumerate(doc.get("sensors", []) or []):
-        loc = where(doc["sensors"], k, source)
-        if not isinstance(sensor, dict) or "name" not in sensor or "body" not in sensor:
-            raise ConfigError("a sensor needs 'name' and 'body'", loc)
-        check_keys(sensor, ("name", "body", "position", "station", "offset"), loc)
-        if sensor["body"] not in bodies:
-            raise ConfigError(f"sensor {sensor['name']!r} is on body {sensor['body']!r}, which "
-                              f"does not exist", loc)
-        sensors.append(dict(sensor))
-    aircraft = Aircraft(tree, bodies, mixing, environment, sensors,
-                        name=str(doc.get("name", Path(source).stem)),
-                        units=dict(doc.get("units", {}) or {}), source=source)
-    aircraft.trim_options = dict(doc.get("trim", {}) or {})
+    for spec in specs:
+        partner = getattr(bodies[spec.name], "mirror_of", None)
+        if partner is not None and (partner not in bodies or partner == spec.name):
+            raise ConfigError(f"mirror_of names body {partner!r}, which is not another body of "
+                              f"the aircraft", where(spec.data, "mirror_of", spec.location))
+    controls = as_mapping(doc, "controls", source, default={})
+    mixing = _mixing(controls, where(doc, "controls", source),
+                     {a for body in bodies.values() for a in body.actuators})
+    units = as_mapping(doc, "units", source, default={})
+    check_keys(units, _UNITS, where(doc, "units", source))
+    for key in ("description", "source"):
+        as_text(doc, key, source, default=None)
+    aircraft = Aircraft(tree, bodies, mixing, environment, _sensors(doc, bodies, source),
+                        name=as_text(doc, "name", source, default=Path(source).stem),
+                        units={k: as_text(units, k, where(doc, "units", source)) for k in units},
+                        source=source)
+    aircraft.trim_options = dict(as_mapping(doc, "trim", source, default={}))
     limits = {}
-    for key, value in (controls.get("limits", {}) or {}).items():
-        if key not in aircraft.inputs or not isinstance(value, (list, tuple)) or len(value) != 2:
+    table = as_mapping(controls, "limits", where(doc, "controls", source), default={})
+    for key in table:
+        low, high = as_vector(table, key, 2, source)
+        if key not in aircraft.inputs or not low <= high:
             raise ConfigError(f"limits need an input name ({', '.join(aircraft.inputs)}) and "
-                              f"[low, high]", where(controls["limits"], key, source))
-        limits[key] = (float(value[0]), float(value[1]))
+                              f"[low, high]", where(table, key, source))
+        limits[key] = (low, high)
     aircraft.control_limits = limits
     return aircraft
 
 
-def _spec(entry: Any, entries: Any, k: int) -> BodySpec:
-    loc = where(entries, k)
+def _mixing(controls: Any, at: str, actuators: set) -> Mixing:
+    """The pilot inputs and their linear mixing to the actuators (``controls`` of the file)."""
+    check_keys(controls, ("pilot", "mixing", "offsets", "trim", "limits"), at)
+    pilot = as_text_list(controls, "pilot", at, default=("dlat", "dlon", "dcol", "dped"))
+    if len(set(pilot)) != len(pilot):
+        raise ConfigError(f"pilot inputs must be distinct, got {list(pilot)}", where(controls, "pilot", at))
+    table = as_mapping(controls, "mixing", at, default={})
+    gains = {}
+    for actuator in table:
+        row = as_mapping(table, actuator, at)
+        if actuator not in actuators:
+            raise ConfigError(f"mixing drives actuator {actuator!r}, which no body has (actuators: "
+                              f"{', '.join(sorted(actuators)) or 'none'})", where(table, actuator, at))
+        for stick in row:
+            if stick not in pilot:
+                raise ConfigError(f"mixing of {actuator!r} uses pilot input {stick!r}, not one of "
+                                  f"{', '.join(pilot)}", where(row, stick, at))
+        gains[actuator] = {stick: as_number(row, stick, where(table, actuator, at)) for stick in row}
+    offsets = as_mapping(controls, "offsets", at, default={})
+    trim = as_text_list(controls, "trim", at, default=None)
+    if trim is not None and not set(trim) <= set(pilot):
+        raise ConfigError(f"trim inputs must be pilot inputs ({', '.join(pilot)}), got {list(trim)}",
+                          where(controls, "trim", at))
+    return Mixing(tuple(pilot), gains, {a: as_number(offsets, a, at) for a in offsets}, trim)
+
+
+def _sensors(doc: Any, bodies: dict, source: str) -> list[dict]:
+    """The sensor points (``sensors`` of the file), each ``{name, body, position | station, offset}``."""
+    entries = doc.get("sensors")
+    if entries is None:
+        return []
+    if not isinstance(entries, list):
+        raise ConfigError("sensors must be a list of {name, body, ...}", where(doc, "sensors", source))
+    sensors = []
+    for k, sensor in enumerate(entries):
+        loc = where(entries, k, source)
+        check_keys(sensor, ("name", "body", "position", "station", "offset"), loc)
+        name, body = as_text(sensor, "name", loc), as_text(sensor, "body", loc)
+        if body not in bodies:
+            raise ConfigError(f"sensor {name!r} is on body {body!r}, which does not exist", loc)
+        clean = {"name": name, "body": body}
+        for key in ("position", "offset"):
+            if sensor.get(key) is not None:
+                clean[key] = as_vector(sensor, key, 3, loc)
+        if sensor.get("station") is not None:
+            clean["station"] = as_number(sensor, "station", loc)
+            length = bodies[body].data.length if bodies[body].spec.kind == "wing" else None
+            if length is not None and not 0.0 <= clean["station"] <= length:
+                raise ConfigError(f"station {clean['station']:g} is off wing {body!r} (0 to "
+                                  f"{length:g})", where(sensor, "station", loc))
+        sensors.append(clean)
+    return sensors
+
+
+def _own_fields(entry: Any) -> Any:
+    """A body entry less the common fields, still located when the entry is (so that each kind's
+    validation names the line of its own fields)."""
+    data = {key: value for key, value in entry.items() if key not in _COMMON}
+    if not isinstance(entry, YamlMap):
+        return data
+    located = YamlMap(data)
+    located.source, located.line, located.path = entry.source, entry.line, entry.path
+    located.key_lines = {k: v for k, v in entry.key_lines.items() if k in data}
+    return located
+
+
+def _spec(entry: Any, entries: Any, k: int, source: str = "<input>") -> BodySpec:
+    loc = where(entries, k, source)
     if not isinstance(entry, dict):
         raise ConfigError("each body must be a mapping with name and kind", loc)
-    name = require(entry, "name", str)
-    kind = require(entry, "kind", str)
+    name = check_name(as_text(entry, "name", loc), where(entry, "name", loc))
+    kind = as_text(entry, "kind", loc)
     if kind not in KINDS:
         raise ConfigError(f"unknown body kind {kind!r} (kinds: {', '.join(KINDS)})",
-                          where(entry, "kind"))
-    parent = entry.get("parent")
+                          where(entry, "kind", loc))
+    parent = as_text(entry, "parent", loc, default=None)
     if kind == "fuselage" and parent is not None:
         raise ConfigError("the fuselage is the root of the tree and has no parent",
-                          where(entry, "parent"))
+                          where(entry, "parent", loc))
     if kind != "fuselage" and parent is None:
         raise ConfigError(f"body {name!r} needs a parent", loc)
-    offset = entry.get("offset", (0.0, 0.0, 0.0))
-    if not isinstance(offset, (list, tuple)) or len(offset) != 3 or any(
-            isinstance(v, bool) or not isinstance(v, (int, float)) for v in offset):
-        raise ConfigError("offset must be a list of 3 numbers (m)", where(entry, "offset"))
-    rotations = parse_rotations(entry.get("rotations", []),
-                                lambda i: where(entry["rotations"], i))
-    station = entry.get("station")
-    if station is not None and (isinstance(station, bool) or not isinstance(station, (int, float))):
-        raise ConfigError("station must be a number (m)", where(entry, "station"))
-    data = {key: value for key, value in entry.items() if key not in _COMMON}
-    return BodySpec(name=name, kind=kind, parent=parent, offset=tuple(float(v) for v in offset),
-                    rotations=rotations, station=None if station is None else float(station),
-                    data=data, location=loc)
+    offset = as_vector(entry, "offset", 3, loc, default=(0.0, 0.0, 0.0))
+    rotations = parse_rotations(entry.get("rotations"), lambda i: where(entry, "rotations", loc)
+                                if i is None else where(entry["rotations"], i, loc))
+    station = as_number(entry, "station", loc, default=None)
+    return BodySpec(name=name, kind=kind, parent=parent, offset=offset, rotations=rotations,
+                    station=station, data=_own_fields(entry), location=loc)
 
 
 def _body(spec: BodySpec, environment: dict):
@@ -142,7 +202,7 @@ def _body(spec: BodySpec, environment: dict):
         from workbench.aircraft.airframe import FuselageAero
         from workbench.aircraft.rigid_body import Fuselage
         _allowed(spec, ("mass", "inertia", "cg", "aero"))
-        aero = spec.data.get("aero")
+        aero = as_mapping(spec.data, "aero", spec.location, default=None)
         return Fuselage(spec, FuselageAero.from_mapping(aero, spec) if aero else None)
     if spec.kind == "rigid":
         from workbench.aircraft.rigid_body import RigidMass
@@ -162,11 +222,12 @@ def _body(spec: BodySpec, environment: dict):
     model = spec.data.get("model")
     if not isinstance(model, dict) or "type" not in model:
         raise ConfigError("a rotor needs model: {type: point_force | blade_element, ...}",
-                          spec.location)
-    if model["type"] == "point_force":
+                          where(spec.data, "model", spec.location))
+    at = where(spec.data, "model", spec.location)
+    if as_text(model, "type", at, choices=("point_force", "blade_element")) == "point_force":
         check_keys(model, ("type", "force", "moment", "controls", "n_blades",
-                           "rotation_speed", "direction"), spec.location)
-        return RotorBody(spec, PointForceRotor.from_mapping(model, spec.location))
+                           "rotation_speed", "direction"), at)
+        return RotorBody(spec, PointForceRotor.from_mapping(model, at))
     from workbench.aircraft.rotor_adapter import rotor_model_from_mapping
     return RotorBody(spec, rotor_model_from_mapping(model, spec, environment))
 
@@ -175,4 +236,4 @@ def _allowed(spec: BodySpec, keys) -> None:
     for key in spec.data:
         if key not in keys:
             raise ConfigError(f"unknown field {key!r} for a {spec.kind} body (allowed: "
-                              f"{', '.join(_COMMON + tuple(keys))})", spec.location)
+                              f"{', '.join(_COMMON + tuple(keys))})", where(spec.data, key, spec.location))

@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import csv
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
@@ -51,7 +52,7 @@ from typing import Any, Callable
 import casadi as ca
 import numpy as np
 
-from workbench.config import check_keys, load_yaml, note_input, where
+from workbench.config import as_number, as_text, as_vector, check_keys, load_yaml, note_input, where
 from workbench.errors import ConfigError
 
 Coefficient = Callable[[Any, Any], Any]
@@ -208,7 +209,11 @@ def table_airfoil(name: str, alpha: np.ndarray, cl: np.ndarray, cd: np.ndarray,
             raise ConfigError(f"table {label} holds a non-finite value", loc)
         tables[label] = values
     degree = [3 if g.size >= 4 else 1 for g in grids]
-    functions = {label: ca.interpolant(f"{name}_{label}", "bspline", grids,
+    # a CasADi function name is letters, digits and single underscores (a file stem may be
+    # "naca-0012"); the name only labels the interpolant
+    stem = "_".join(re.findall(r"[A-Za-z0-9]+", name)) or "airfoil"
+    stem = stem if stem[0].isalpha() else f"airfoil_{stem}"
+    functions = {label: ca.interpolant(f"{stem}_{label}", "bspline", grids,
                                        values.ravel(order="F"), {"degree": degree})
                  for label, values in tables.items()}
 
@@ -268,29 +273,26 @@ def airfoil_from_mapping(name: str, mapping: Any, base: Path | None = None) -> A
         raise ConfigError("an airfoil must be a mapping", where(mapping))
     if "table" in mapping:
         check_keys(mapping, ("table",))
-        path = Path(str(mapping["table"]))
+        path = Path(as_text(mapping, "table"))
         if base is not None and not path.is_absolute():
             path = base / path
         return load_airfoil_csv(path, name)
-    if mapping.get("type", "table") == "analytic":
+    if as_text(mapping, "type", default="table", choices=("analytic", "table")) == "analytic":
         check_keys(mapping, ANALYTIC_FIELDS)
-        values = {}
-        for key in ("lift_slope", "cd0", "cd2", "cm0", "stall_angle_deg", "zero_lift_angle_deg",
-                    "normal_drag"):
-            if key in mapping:
-                value = mapping[key]
-                if isinstance(value, bool) or not isinstance(value, (int, float)):
-                    raise ConfigError(f"expected a number, got {value!r}", where(mapping, key))
-                values[key] = float(value)
-        stall = values.pop("stall_angle_deg", None)
-        zero_lift = math.radians(values.pop("zero_lift_angle_deg", 0.0))
+        as_text(mapping, "source", default=None)
+        values = {key: as_number(mapping, key, default=None, low=0.0) for key in ("cd0", "cd2")}
+        for key in ("lift_slope", "cm0", "normal_drag"):
+            values[key] = as_number(mapping, key, default=None)
+        # the blend is centred on the stall angle and about 2 deg wide (a zero angle divides by
+        # zero); a stall beyond 90 deg is no stall
+        stall = as_number(mapping, "stall_angle_deg", default=None, low=0.0, high=90.0, open_low=True)
+        zero_lift = math.radians(as_number(mapping, "zero_lift_angle_deg", default=0.0, low=-90.0, high=90.0))
         try:
             return analytic_airfoil(name, stall_angle=None if stall is None else math.radians(stall),
-                                    compressibility=bool(mapping.get("compressibility", False)),
+                                    compressibility=_flag(mapping, "compressibility"),
                                     zero_lift_angle=zero_lift,
-                                    post_stall_moment=bool(mapping.get("post_stall_moment",
-                                                                       False)),
-                                    **values)
+                                    post_stall_moment=_flag(mapping, "post_stall_moment"),
+                                    **{k: v for k, v in values.items() if v is not None})
         except ConfigError as exc:
             field = "normal_drag" if "normal_drag" in exc.message else "lift_slope"
             raise ConfigError(exc.message, where(mapping, field)) from None
@@ -298,19 +300,30 @@ def airfoil_from_mapping(name: str, mapping: Any, base: Path | None = None) -> A
     for key in ("alpha_deg", "cl", "cd"):
         if key not in mapping:
             raise ConfigError(f"missing required field {key!r} of a table airfoil", where(mapping))
-    alpha = _numbers(mapping, "alpha_deg")
+    alpha = np.array(as_vector(mapping, "alpha_deg"))
     steps = np.diff(alpha)
     if np.any(steps <= 0.0):
         i = int(np.flatnonzero(steps <= 0.0)[0]) + 1
         raise ConfigError(f"alpha_deg must be strictly increasing: {alpha[i]:g} follows "
                           f"{alpha[i - 1]:g}", where(mapping["alpha_deg"], i))
-    mach = _numbers(mapping, "mach") if "mach" in mapping else None
-    if mach is not None and np.any(np.diff(mach) <= 0.0):
-        i = int(np.flatnonzero(np.diff(mach) <= 0.0)[0]) + 1
-        raise ConfigError("mach must be strictly increasing", where(mapping["mach"], i))
+    if np.any(np.abs(alpha) > 180.0):
+        raise ConfigError("alpha_deg must lie within +-180 deg", where(mapping, "alpha_deg"))
+    mach = np.array(as_vector(mapping, "mach")) if "mach" in mapping else None
+    if mach is not None and (np.any(np.diff(mach) <= 0.0) or np.any(mach < 0.0)):
+        i = int(np.flatnonzero(np.diff(mach) <= 0.0)[0]) + 1 if np.any(np.diff(mach) <= 0.0) else None
+        raise ConfigError("mach must be non-negative and strictly increasing",
+                          where(mapping["mach"], i) if i is not None else where(mapping, "mach"))
     tables = {key: _numbers(mapping, key) for key in ("cl", "cd", "cm") if key in mapping}
     return table_airfoil(name, np.radians(alpha), tables["cl"], tables["cd"], tables.get("cm"),
                          mach, location=where(mapping))
+
+
+def _flag(mapping: Any, key: str) -> bool:
+    """An optional true/false field (default false)."""
+    value = mapping.get(key, False)
+    if not isinstance(value, bool):
+        raise ConfigError(f"expected true or false, got {value!r}"[:200], where(mapping, key))
+    return value
 
 
 def load_airfoil_file(path: str | Path, name: str | None = None) -> Airfoil:

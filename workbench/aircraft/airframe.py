@@ -28,11 +28,14 @@ import casadi as ca
 import numpy as np
 
 from workbench.aircraft.tree import Body, BodySpec, child_sum, cross, elementary_rotation
-from workbench.config import check_keys, where
+from workbench.config import as_number, as_text, as_vector, check_keys, where
 from workbench.errors import ConfigError
 
 #: Regularisation of the flow angles at zero airspeed (velocity unit of the model).
 DELTA = 1e-6
+#: Table grids of flow angles are within +-180 deg (every angle of attack or sideslip has a
+#: representative there).
+MAX_TABLE_ANGLE_DEG = 180.0
 
 
 def _table(name: str, grid_deg, values, location: str):
@@ -80,12 +83,23 @@ class FuselageAero:
                 "CY", "Cl", "Cn")
         check_keys(data, keys, spec.location)
         loc = where(data, None, spec.location)
-        zero2 = [0.0, 0.0]
-        return cls(data.get("area", 1.0), data.get("chord", 1.0), data.get("span", 1.0),
-                   data.get("point", (0.0, 0.0, 0.0)), data.get("alpha_deg", [-90, 90]),
-                   data.get("CL", zero2), data.get("CD", zero2), data.get("Cm", zero2),
-                   data.get("beta_deg", [-90, 90]), data.get("CY", zero2),
-                   data.get("Cl", zero2), data.get("Cn", zero2), loc)
+        sizes = {key: as_number(data, key, loc, default=1.0, low=0.0, open_low=True)
+                 for key in ("area", "chord", "span")}
+        grids = {}
+        for grid in ("alpha_deg", "beta_deg"):
+            values = np.array(as_vector(data, grid, None, loc, default=(-90.0, 90.0)))
+            if values.size < 2 or np.any(np.abs(values) > MAX_TABLE_ANGLE_DEG) or np.any(np.diff(values) <= 0):
+                raise ConfigError(f"expected at least 2 strictly increasing angles within "
+                                  f"+-{MAX_TABLE_ANGLE_DEG:g} deg", where(data, grid, loc))
+            grids[grid] = values
+        tables = {}
+        for key in ("CL", "CD", "Cm", "CY", "Cl", "Cn"):
+            n = grids["alpha_deg" if key in ("CL", "CD", "Cm") else "beta_deg"].size
+            tables[key] = as_vector(data, key, n if key in data else None, loc, default=(0.0, 0.0))
+        return cls(sizes["area"], sizes["chord"], sizes["span"],
+                   as_vector(data, "point", 3, loc, default=(0.0, 0.0, 0.0)), grids["alpha_deg"],
+                   tables["CL"], tables["CD"], tables["Cm"], grids["beta_deg"], tables["CY"],
+                   tables["Cl"], tables["Cn"], loc)
 
     def loads(self, ctx, motion):
         """Force and moment about the CG, body axes, N and N m."""
@@ -119,14 +133,16 @@ class LiftingSurface(Body):
         for key in d:
             if key not in ("area", "lift_slope", "CL0", "CD0", "induced_drag", "incidence_deg",
                            "control", "effectiveness"):
-                raise ConfigError(f"unknown field {key!r} for a surface body", spec.location)
-        self.area = float(d.get("area", 0.0))
-        self.lift_slope = float(d.get("lift_slope", 2 * np.pi))
-        self.CL0, self.CD0 = float(d.get("CL0", 0.0)), float(d.get("CD0", 0.0))
-        self.k = float(d.get("induced_drag", 0.0))
-        self.incidence = np.deg2rad(float(d.get("incidence_deg", 0.0)))
-        self.control = str(d.get("control", "deflection"))
-        self.effectiveness = float(d.get("effectiveness", 0.0))
+                raise ConfigError(f"unknown field {key!r} for a surface body", where(d, key, spec.location))
+        loc = spec.location
+        self.area = as_number(d, "area", loc, default=0.0, low=0.0)
+        self.lift_slope = as_number(d, "lift_slope", loc, default=2 * np.pi, low=0.0)
+        self.CL0 = as_number(d, "CL0", loc, default=0.0)
+        self.CD0 = as_number(d, "CD0", loc, default=0.0, low=0.0)
+        self.k = as_number(d, "induced_drag", loc, default=0.0, low=0.0)
+        self.incidence = np.deg2rad(as_number(d, "incidence_deg", loc, default=0.0, low=-90.0, high=90.0))
+        self.control = as_text(d, "control", loc, default="deflection")
+        self.effectiveness = as_number(d, "effectiveness", loc, default=0.0)
         self.actuators = (f"{self.name}.{self.control}",)
 
     def loads(self, ctx, motion, child_loads):

@@ -611,6 +611,12 @@ class Beam:
             Frequencies in rad/s, mass-normalised shapes and dominant-motion labels.
         """
         mass, _, stiffness = self.linear_matrices(rotation_speed=rotation_speed, pitch=pitch)
+        if not (np.all(np.isfinite(mass)) and np.all(np.isfinite(stiffness))):
+            # section properties far beyond any real beam (1e308 N m^2) overflow the matrices
+            raise ConfigError("the beam's mass or stiffness matrix overflows: section properties "
+                              "or station spacing are outside any physical range",
+                              self.data.locate("stations", None) if self.data.locate else
+                              f"{self.data.source}: field stations")
         fixed = self.constrained_dofs(boundary, node)
         free = np.setdiff1d(np.arange(self.n_dof), fixed)
         if not 1 <= n_modes <= free.size:

@@ -35,7 +35,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from workbench.config import check_keys, load_yaml, require, where
+from workbench.config import as_integer, as_number, check_keys, load_yaml, require, where
 from workbench.errors import ConfigError
 
 #: Station fields that must be given, with a short description used in error messages.
@@ -238,6 +238,11 @@ def uniform_beam_data(length: float, mass_per_length: float, EI_flap: float, EI_
 
 #: Beam-level YAML fields besides ``stations`` and ``lumped_masses`` with their defaults.
 BEAM_OPTIONS = {"n_elements": 4, "elastic_offset": 0.0, "precone": 0.0, "connection_node": 0}
+#: Most finite elements a beam may have: the committed models use 4 (the dissertation's choice,
+#: Sec. 4.4) and keep a few of the lowest modes, converged well before; the symbolic model grows
+#: with the element count (20 elements already take seconds to build per beam), so a huge count
+#: would make a load hang.
+MAX_ELEMENTS = 20
 
 
 def load_beam_data(path: str | Path) -> tuple[BeamData, dict[str, Any]]:
@@ -297,7 +302,11 @@ def beam_data_from_mapping(mapping: Any) -> tuple[BeamData, dict[str, Any]]:
         return where(station, name) if name in station else where(stations, index)
 
     lumps = []
-    for k, entry in enumerate(mapping.get("lumped_masses", None) or []):
+    entries = mapping.get("lumped_masses") or []
+    if not isinstance(entries, list):
+        raise ConfigError("lumped_masses must be a list of {station, mass, offset, radii_of_gyration}",
+                          where(mapping, "lumped_masses"))
+    for k, entry in enumerate(entries):
         if not isinstance(entry, dict):
             raise ConfigError("each lumped mass must be a mapping",
                               where(mapping["lumped_masses"], k))
@@ -309,17 +318,11 @@ def beam_data_from_mapping(mapping: Any) -> tuple[BeamData, dict[str, Any]]:
     data = BeamData(**{name: np.array(values) for name, values in columns.items()},
                     lumped_masses=tuple(lumps), source=getattr(mapping, "source", "beam data"),
                     locate=locate)
-    options = dict(BEAM_OPTIONS)
-    for name in BEAM_OPTIONS:
-        if name in mapping:
-            if name in ("n_elements", "connection_node"):
-                value = require(mapping, name, int)
-                if value < (1 if name == "n_elements" else 0):
-                    raise ConfigError(f"{name} must be {'>= 1' if name == 'n_elements' else '>= 0'}",
-                                      where(mapping, name))
-                options[name] = value
-            else:
-                options[name] = _number(mapping, name)
+    options = {"n_elements": as_integer(mapping, "n_elements", default=4, low=1, high=MAX_ELEMENTS),
+               "connection_node": as_integer(mapping, "connection_node", default=0, low=0),
+               "elastic_offset": as_number(mapping, "elastic_offset", default=0.0, low=0.0),
+               # beyond 90 deg the beam would fold back through the hub
+               "precone": as_number(mapping, "precone", default=0.0, low=-math.pi / 2, high=math.pi / 2)}
     if options["connection_node"] > options["n_elements"]:
         raise ConfigError(f"connection node {options['connection_node']} does not exist (nodes "
                           f"0..{options['n_elements']} for {options['n_elements']} elements)",

@@ -20,7 +20,7 @@ import casadi as ca
 import numpy as np
 
 from workbench.aircraft.tree import Body, BodySpec, FrameMotion, child_sum
-from workbench.config import where
+from workbench.config import as_integer, as_mapping, as_number, as_text, as_vector, check_keys, where
 from workbench.errors import ConfigError
 
 
@@ -95,21 +95,25 @@ class PointForceRotor:
     @classmethod
     def from_mapping(cls, data: Any, location: str) -> "PointForceRotor":
         """From the YAML ``model: {type: point_force, force, moment, controls}``."""
-        for key in ("force", "moment"):
-            value = data.get(key, (0.0, 0.0, 0.0))
-            if not isinstance(value, (list, tuple)) or len(value) != 3:
-                raise ConfigError(f"{key} must be a list of 3 numbers", where(data, key, location))
-        controls = data.get("controls", {}) or {}
-        if not isinstance(controls, dict):
-            raise ConfigError("controls must map actuator names to {force, moment}",
-                              where(data, "controls", location))
+        from workbench.aircraft.rotor import MAX_BLADES
+
+        zero = (0.0, 0.0, 0.0)
+        controls = as_mapping(data, "controls", location, default={})
+        loads = {}
         for name, entry in controls.items():
-            if not isinstance(entry, dict) or not set(entry) <= {"force", "moment"}:
-                raise ConfigError("each control needs 'force' and/or 'moment' (3 numbers each)",
-                                  where(controls, name, location))
-        return cls(data.get("force", (0, 0, 0)), data.get("moment", (0, 0, 0)), controls,
-                   int(data.get("n_blades", 3)), float(data.get("rotation_speed", 0.0)),
-                   int(data.get("direction", 1)))
+            at = where(controls, name, location)
+            if not isinstance(name, str) or not name:
+                raise ConfigError(f"a control is named by text, got {name!r}", at)
+            check_keys(entry, ("force", "moment"), at)
+            loads[name] = {key: as_vector(entry, key, 3, at, default=zero) for key in ("force", "moment")}
+        direction = as_integer(data, "direction", location, default=1, low=-1, high=1)
+        if direction == 0:
+            raise ConfigError("direction must be 1 (counter-clockwise) or -1 (clockwise)",
+                              where(data, "direction", location))
+        return cls(as_vector(data, "force", 3, location, default=zero),
+                   as_vector(data, "moment", 3, location, default=zero), loads,
+                   as_integer(data, "n_blades", location, default=3, low=1, high=MAX_BLADES),
+                   as_number(data, "rotation_speed", location, default=0.0, low=0.0), direction)
 
     def hub_loads(self, hub, states, rates, actuators, psi, environment):
         F = ca.SX(ca.DM(self.force))
@@ -139,8 +143,8 @@ class RotorBody(Body):
         self.actuators = tuple(f"{self.name}.{a}" for a in model.actuators)
         self.inflow_state_names = tuple(f"{self.name}.{s}" for s in model.inflow_states)
         self.trim_harmonics = int(getattr(model, "trim_harmonics", 0))
-        self.mirror_of = spec.data.get("mirror_of")
-        self.phase = float(spec.data.get("phase", 0.0))
+        self.mirror_of = as_text(spec.data, "mirror_of", spec.location, default=None)
+        self.phase = as_number(spec.data, "phase", spec.location, default=0.0)
         self.clock = 0
 
     def azimuth(self, psi):

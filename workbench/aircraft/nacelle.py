@@ -20,7 +20,8 @@ import casadi as ca
 import numpy as np
 
 from workbench.aircraft.rigid_body import _mass_data, rigid_inertial_loads
-from workbench.aircraft.tree import AXES, Body, BodySpec, child_sum, elementary_rotation
+from workbench.aircraft.tree import Body, BodySpec, axis_of, child_sum, elementary_rotation
+from workbench.config import as_number, as_text, where
 from workbench.errors import ConfigError
 
 _FIELDS = ("mass", "cg", "inertia", "hinge_axis", "trim_angle_deg", "mirror_of")
@@ -39,14 +40,11 @@ class Nacelle(Body):
         for key in spec.data:
             if key not in _FIELDS:
                 raise ConfigError(f"unknown field {key!r} for a nacelle (allowed: "
-                                  f"{', '.join(_FIELDS)})", spec.location)
+                                  f"{', '.join(_FIELDS)})", where(spec.data, key, spec.location))
         self.mass, self.inertia, self.cg = _mass_data(spec, spec.location)
-        axis = AXES.get(spec.data.get("hinge_axis", 1))
-        if axis is None:
-            raise ConfigError("hinge_axis must be 1, 2 or 3", spec.location)
-        self.axis = axis
-        self.trim_angle = np.deg2rad(float(spec.data.get("trim_angle_deg", 0.0)))
-        self.mirror_of = spec.data.get("mirror_of")
+        self.axis = axis_of(spec.data.get("hinge_axis", 1), where(spec.data, "hinge_axis", spec.location))
+        self.trim_angle = np.deg2rad(as_number(spec.data, "trim_angle_deg", spec.location, default=0.0))
+        self.mirror_of = as_text(spec.data, "mirror_of", spec.location, default=None)
         self.hinge_state = f"{self.name}.angle"
         self.state_names = (self.hinge_state, f"{self.name}.angle_dot")
         self.second_order = ((self.hinge_state, f"{self.name}.angle_dot"),)

@@ -34,6 +34,7 @@ import casadi as ca
 import numpy as np
 
 from workbench.aircraft.tree import Body, BodySpec, FrameMotion, child_sum, cross
+from workbench.config import as_mapping, as_number, as_vector, check_keys, where
 from workbench.errors import ConfigError
 
 #: Rigid-body states of Eqn. 2.32, in order.
@@ -74,18 +75,21 @@ def climb_rate(u, v, w, phi, theta):
             - w * ca.cos(phi) * ca.cos(theta))
 
 
+_INERTIA = ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
+
+
 def _mass_data(spec: BodySpec, where_default: str) -> tuple[float, np.ndarray, np.ndarray]:
+    """Mass (>= 0), inertia tensor (moments >= 0, positive semi-definite) and CG of a body."""
     data = spec.data
-    mass = float(data.get("mass", 0.0))
-    if mass < 0.0:
-        raise ConfigError(f"mass must not be negative, got {mass:g}", spec.location)
-    I = data.get("inertia", {}) or {}
-    J = inertia_tensor(float(I.get("Ixx", 0.0)), float(I.get("Iyy", 0.0)),
-                       float(I.get("Izz", 0.0)), float(I.get("Ixy", 0.0)),
-                       float(I.get("Ixz", 0.0)), float(I.get("Iyz", 0.0)))
+    mass = as_number(data, "mass", where_default, default=0.0, low=0.0)
+    at = where(data, "inertia", where_default)
+    moments = as_mapping(data, "inertia", where_default, default={})
+    check_keys(moments, _INERTIA, at)
+    J = inertia_tensor(**{k: as_number(moments, k, at, default=0.0, low=0.0 if k in _INERTIA[:3] else -np.inf)
+                          for k in _INERTIA})
     if np.any(np.linalg.eigvalsh(J) < -1e-9 * max(1.0, np.abs(J).max())):
-        raise ConfigError("inertia tensor is not positive semi-definite", spec.location)
-    cg = np.asarray(data.get("cg", (0.0, 0.0, 0.0)), dtype=float)
+        raise ConfigError("inertia tensor is not positive semi-definite", at)
+    cg = np.array(as_vector(data, "cg", 3, where_default, default=(0.0, 0.0, 0.0)))
     return mass, J, cg
 
 
@@ -111,9 +115,9 @@ class Fuselage(Body):
         if np.any(cg != 0.0):
             raise ConfigError("the fuselage origin is the aircraft CG (Sec. 2.1.2); give "
                               "cg: [0, 0, 0] and place the other bodies relative to it",
-                              spec.location)
+                              where(spec.data, "cg", spec.location))
         if self.mass <= 0.0:
-            raise ConfigError("fuselage mass must be positive", spec.location)
+            raise ConfigError("fuselage mass must be positive", where(spec.data, "mass", spec.location))
         self.aero = aero
         self.actuators = tuple(aero.actuators) if aero is not None else ()
 

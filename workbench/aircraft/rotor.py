@@ -88,7 +88,8 @@ from workbench.aircraft.blade_kinematics import (HUB_MOTION, cross, hub_motion_i
                                                  point_kinematics, precone_matrix,
                                                  rotating_from_nonrotating)
 from workbench.aircraft.mbc import mbc_coordinate_names, mbc_matrices
-from workbench.config import check_keys, load_yaml, require, where
+from workbench.aircraft.tree import check_name
+from workbench.config import as_integer, as_text, check_keys, load_yaml, require, where
 from workbench.errors import ConfigError, ModelError, TrimError, WorkbenchWarning
 from workbench.lti.linear_model import LinearModel
 
@@ -97,6 +98,26 @@ OUTPUTS = ("F_x", "F_y", "F_z", "M_x", "M_y", "M_z", "C_T", "C_sin", "C_cos")
 ROOTS = ("articulated", "hingeless")
 INFLOW_MODELS = ("pitt_peters", "prescribed")
 LB_TO_N = 4.4482216152605
+#: Most blades a rotor may have: rotorcraft rotors have 2 to 8; the bound keeps the per-blade
+#: states and the trim's 4 N_b azimuth samples small whatever a file says.
+MAX_BLADES = 12
+#: Most trim harmonics per blade coordinate (Eqn. 3.49): the dissertation uses 2 to 3 (Sec.
+#: 3.4.2, 4.1.1); each adds two unknowns per coordinate and four azimuth samples.
+MAX_HARMONICS = 10
+#: Most azimuth samples of the harmonic-balance integrals: one per degree.
+MAX_AZIMUTHS = 360
+#: Largest rotor radius (m or ft): the largest rotors flown have 16 m; the bound keeps the
+#: rotor's scales (R^2 (Omega R)^2 in every coefficient) far from overflow.
+MAX_RADIUS = 1000.0
+#: Largest tip speed Omega R (m/s or ft/s): Mach 1.3 at sea level in ft/s, 4.4 in m/s; no rotor
+#: tip moves faster (the compressible drag rise stops them below Mach 1).
+MAX_TIP_SPEED = 1500.0
+#: Largest gravitational acceleration (m/s^2 or ft/s^2): 10 g in m/s^2, 3 g in ft/s^2 (Jupiter's
+#: is 24.8 m/s^2); far beyond, the trim's Newton steps never come back to finite residuals.
+MAX_GRAVITY = 100.0
+#: Most Gauss points along an articulated blade: 12 by default; the blade's symbolic model
+#: grows with the count.
+MAX_GAUSS_POINTS = 48
 
 
 @dataclass(frozen=True)
@@ -1045,7 +1066,7 @@ ROTOR_FIELDS = ("name", "units", "n_blades", "radius", "rotation_speed", "direct
 STATION_FIELDS = ("r", "chord", "twist", "airfoil", "mass_per_length", "ac_offset")
 
 
-def _number(mapping, key, default=None, positive=False, minimum=None):
+def _number(mapping, key, default=None, positive=False, minimum=None, maximum=None):
     if key not in mapping:
         if default is None:
             raise ConfigError(f"missing required field {key!r}", where(mapping))
@@ -1056,7 +1077,9 @@ def _number(mapping, key, default=None, positive=False, minimum=None):
     if positive and not value > 0:
         raise ConfigError(f"must be positive, got {value!r}", where(mapping, key))
     if minimum is not None and value < minimum:
-        raise ConfigError(f"must be >= {minimum}, got {value!r}", where(mapping, key))
+        raise ConfigError(f"must be >= {minimum:g}, got {value!r}", where(mapping, key))
+    if maximum is not None and value > maximum:
+        raise ConfigError(f"must be <= {maximum:g}, got {value!r}", where(mapping, key))
     return float(value)
 
 
@@ -1092,17 +1115,14 @@ def rotor_from_mapping(mapping: Any, base: Path | None = None) -> tuple[RotorDat
         columns["twist"].append(_number(st, "twist", 0.0))
         columns["mass_per_length"].append(_number(st, "mass_per_length", 0.0, minimum=0.0))
         columns["ac_offset"].append(_number(st, "ac_offset", 0.0))
-        name = st.get("airfoil", "default")
-        if not isinstance(name, str):
-            raise ConfigError(f"airfoil must be a name, got {name!r}", where(st, "airfoil"))
-        columns["airfoil"].append(name)
+        columns["airfoil"].append(as_text(st, "airfoil", default="default"))
     airfoils = {}
     airfoil_block = mapping.get("airfoils") or {}
     if not isinstance(airfoil_block, dict):
         raise ConfigError("airfoils must be a mapping of name -> airfoil",
                           where(mapping, "airfoils"))
     for name, entry in airfoil_block.items():
-        airfoils[name] = airfoil_from_mapping(name, entry, base)
+        airfoils[name] = airfoil_from_mapping(check_name(name, where(airfoil_block, name)), entry, base)
     if not airfoils:
         airfoils["default"] = analytic_airfoil("default")
     for i, name in enumerate(columns["airfoil"]):
@@ -1110,7 +1130,11 @@ def rotor_from_mapping(mapping: Any, base: Path | None = None) -> tuple[RotorDat
             raise ConfigError(f"unknown airfoil {name!r} (known: {', '.join(airfoils)})",
                               where(stations[i], "airfoil") if "airfoil" in stations[i]
                               else where(stations, i))
-    radius = _number(mapping, "radius", positive=True)
+    radius = _number(mapping, "radius", positive=True, maximum=MAX_RADIUS)
+    for i, chord in enumerate(columns["chord"]):
+        if chord > radius:
+            raise ConfigError(f"chord {chord:g} is longer than the radius {radius:g}: not a blade",
+                              where(stations[i], "chord"))
     if abs(columns["r"][-1] - radius) > 1e-9 * radius:
         raise ConfigError(f"last blade station r = {columns['r'][-1]:g} must equal the radius "
                           f"{radius:g}", where(stations[-1], "r"))
@@ -1130,29 +1154,34 @@ def rotor_from_mapping(mapping: Any, base: Path | None = None) -> tuple[RotorDat
     if inflow not in INFLOW_MODELS:
         raise ConfigError(f"unknown inflow {inflow!r} (known: {', '.join(INFLOW_MODELS)})",
                           where(mapping, "inflow"))
-    n_blades = require(mapping, "n_blades", int)
-    if n_blades < 1:
-        raise ConfigError("n_blades must be >= 1", where(mapping, "n_blades"))
+    n_blades = as_integer(mapping, "n_blades", low=1, high=MAX_BLADES)
+    rotation_speed = _number(mapping, "rotation_speed", positive=True)
+    if rotation_speed * radius > MAX_TIP_SPEED:
+        raise ConfigError(f"tip speed Omega R = {rotation_speed * radius:g} is above "
+                          f"{MAX_TIP_SPEED:g} (m/s or ft/s): no rotor tip moves that fast",
+                          where(mapping, "rotation_speed"))
+    units = as_text(mapping, "units", default="SI")
+    if units.upper() not in ("SI", "US"):
+        raise ConfigError(f"units must be SI or US, got {units!r}", where(mapping, "units"))
     options = dict(
         n_blades=n_blades, radius=radius,
-        rotation_speed=_number(mapping, "rotation_speed", positive=True),
+        rotation_speed=rotation_speed,
         stations=station_data, airfoils=airfoils,
         direction=1 if direction == "counterclockwise" else -1, root=root,
         hinge_offset=_number(mapping, "hinge_offset", 0.0, minimum=0.0),
         hinge_spring=_number(mapping, "hinge_spring", 0.0, minimum=0.0),
-        precone=_number(mapping, "precone", 0.0),
+        precone=_number(mapping, "precone", 0.0, minimum=-math.pi / 2, maximum=math.pi / 2),
         pitch_flap_coupling=_number(mapping, "pitch_flap_coupling", 0.0),
         density=_number(mapping, "density", 1.225, minimum=0.0),
         speed_of_sound=_number(mapping, "speed_of_sound", 340.0, positive=True),
-        inflow=inflow, name=str(mapping.get("name", "rotor")),
-        units=str(mapping.get("units", "SI")))
+        inflow=inflow, name=check_name(as_text(mapping, "name", default="rotor"), where(mapping, "name")),
+        units=units)
     for flag in ("tip_loss", "yawed_flow", "quasi_steady"):
         if flag in mapping:
             if not isinstance(mapping[flag], bool):
                 raise ConfigError("expected true or false", where(mapping, flag))
             options[flag] = mapping[flag]
-    if "n_gauss" in mapping:
-        options["n_gauss"] = int(_number(mapping, "n_gauss", minimum=2))
+    options["n_gauss"] = as_integer(mapping, "n_gauss", default=12, low=2, high=MAX_GAUSS_POINTS)
     if options["hinge_offset"] >= radius:
         raise ConfigError("hinge_offset must be smaller than the radius",
                           where(mapping, "hinge_offset"))
@@ -1163,9 +1192,11 @@ def rotor_from_mapping(mapping: Any, base: Path | None = None) -> tuple[RotorDat
         structure = require(mapping, "structure", dict)
         check_keys(structure, ("beam", "n_modes", "modal_damping"))
         beam_data, beam_options = beam_data_from_mapping(require(structure, "beam", dict))
+        # a cantilevered beam of n elements has 6 n free DOFs, so at most that many modes
+        options["n_modes"] = as_integer(structure, "n_modes", default=2, low=1,
+                                        high=6 * beam_options["n_elements"])
+        options["modal_damping"] = _number(structure, "modal_damping", 0.0, minimum=0.0, maximum=1.0)
         options["beam"] = Beam(beam_data, name=options["name"] + "_blade", **beam_options)
-        options["n_modes"] = int(_number(structure, "n_modes", 2, minimum=1))
-        options["modal_damping"] = _number(structure, "modal_damping", 0.0, minimum=0.0)
         tip = beam_options["elastic_offset"] + beam_data.length * math.cos(beam_options["precone"])
         if abs(tip - radius) > 1e-6 * radius:
             raise ConfigError(f"beam ends at r = {tip:g}, not at the radius {radius:g}",
@@ -1173,9 +1204,15 @@ def rotor_from_mapping(mapping: Any, base: Path | None = None) -> tuple[RotorDat
     elif "structure" in mapping:
         raise ConfigError("structure is for hingeless rotors; set root: hingeless",
                           where(mapping, "structure"))
-    analysis = {"n_harmonics": int(_number(mapping, "n_harmonics", 2, minimum=1)),
-                "n_azimuth": int(_number(mapping, "n_azimuth", 0, minimum=0)) or None,
-                "gravity": _number(mapping, "gravity", 0.0)}
+    n_harmonics = as_integer(mapping, "n_harmonics", default=2, low=1, high=MAX_HARMONICS)
+    # the 2 N_h + 1 harmonics of a blade coordinate are independent on N_psi azimuth samples
+    # only when N_psi > 2 N_h (otherwise the trim Jacobian is singular)
+    n_azimuth = as_integer(mapping, "n_azimuth", default=0, low=0, high=MAX_AZIMUTHS)
+    if 0 < n_azimuth <= 2 * n_harmonics:
+        raise ConfigError(f"n_azimuth must exceed 2 n_harmonics = {2 * n_harmonics} (or be 0 for "
+                          f"the default)", where(mapping, "n_azimuth"))
+    analysis = {"n_harmonics": n_harmonics, "n_azimuth": n_azimuth or None,
+                "gravity": _number(mapping, "gravity", 0.0, minimum=-MAX_GRAVITY, maximum=MAX_GRAVITY)}
     return RotorData(**options), analysis
 
 

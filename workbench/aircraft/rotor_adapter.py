@@ -49,8 +49,8 @@ import casadi as ca
 import numpy as np
 
 from workbench.aircraft import inflow as pitt_peters
-from workbench.aircraft.rotor import CONTROLS, RigidFlapBlade, Rotor, rotor_from_mapping
-from workbench.config import check_keys, load_yaml, where
+from workbench.aircraft.rotor import CONTROLS, MAX_HARMONICS, RigidFlapBlade, Rotor, rotor_from_mapping
+from workbench.config import as_integer, as_number, as_text, check_keys, load_yaml, where
 from workbench.errors import ConfigError, ModelError
 
 MODEL_FIELDS = ("type", "file", "rotor", "direction", "n_harmonics",
@@ -214,10 +214,11 @@ def rotor_model_from_mapping(model: Any, spec, environment: dict | None = None) 
     source = getattr(model, "source", None)
     base = Path(source).parent if source and not source.startswith("<") else Path.cwd()
     if "file" in model:
-        path = base / str(model["file"])
+        name = as_text(model, "file", location)
+        path = base / name
         if not path.is_file():
-            raise ConfigError(f"rotor file {str(model['file'])!r} not found (looked for "
-                              f"{path})", where(model, "file", location))
+            raise ConfigError(f"rotor file {name!r} not found (looked for {path})",
+                              where(model, "file", location))
         document = load_yaml(path)
         mapping = document.get("rotor", document) if isinstance(document, dict) else document
         base = path.parent
@@ -227,15 +228,16 @@ def rotor_model_from_mapping(model: Any, spec, environment: dict | None = None) 
     if environment is not None:
         data = replace(data, density=float(environment["density"]))
     if "direction" in model:
-        if model["direction"] not in ("counterclockwise", "clockwise"):
-            raise ConfigError(f"direction must be counterclockwise or clockwise, got "
-                              f"{model['direction']!r}", where(model, "direction", location))
-        data = replace(data, direction=1 if model["direction"] == "counterclockwise" else -1)
+        direction = as_text(model, "direction", location, choices=("counterclockwise", "clockwise"))
+        data = replace(data, direction=1 if direction == "counterclockwise" else -1)
+    harmonics = as_integer(model, "n_harmonics", location, default=analysis["n_harmonics"], low=1,
+                           high=MAX_HARMONICS)
+    # a thrust coefficient is a fraction of rho A (Omega R)^2, well below 1 for any rotor; zero
+    # would start the trim at the hover singularity of the inflow
+    thrust = as_number(model, "initial_thrust_coefficient", location, default=0.006, low=0.0,
+                       high=1.0, open_low=True)
     try:
-        rotor = Rotor(data)
-        harmonics = int(model.get("n_harmonics", analysis["n_harmonics"]))
-        return RotorAdapter(rotor, harmonics,
-                            float(model.get("initial_thrust_coefficient", 0.006)))
+        return RotorAdapter(Rotor(data), harmonics, thrust)
     except ModelError as exc:
         raise ConfigError(exc.message, location) from None
 

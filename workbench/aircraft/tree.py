@@ -31,6 +31,8 @@ Reading of the reference equations
 """
 from __future__ import annotations
 
+import math
+import re
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
@@ -41,6 +43,39 @@ from workbench.errors import ConfigError
 
 #: Axis names accepted in rotation sequences.
 AXES = {"1": 1, "2": 2, "3": 3, "x": 1, "y": 2, "z": 3, 1: 1, 2: 2, 3: 3}
+#: A body, rotor or airfoil name: letters, digits and single underscores, starting with a letter
+#: and not ending with an underscore. Names prefix state and actuator names (``<body>.<state>``)
+#: and name CasADi functions (``<rotor>_blade``, ``<wing>_strain``), which accept exactly these.
+NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9]*(?:_[A-Za-z0-9]+)*")
+
+
+def check_name(value: Any, location: str) -> str:
+    """``value`` if it is a valid name (:data:`NAME_PATTERN`), else a located ConfigError.
+
+    Parameters
+    ----------
+    value : any
+        The name as read from the input.
+    location : str
+        Where it was read (``file:line: field ...``).
+
+    Returns
+    -------
+    str
+    """
+    if not isinstance(value, str) or not NAME_PATTERN.fullmatch(value):
+        raise ConfigError(f"expected a name of letters, digits and single underscores that starts "
+                          f"with a letter (it names states and CasADi functions), got {value!r}"[:300],
+                          location)
+    return value
+
+
+def axis_of(value: Any, location: str) -> int:
+    """Axis number 1, 2 or 3 of an axis entry (``1``, ``"2"``, ``"z"``), else a located ConfigError."""
+    axis = AXES.get(value) if isinstance(value, (int, str)) and not isinstance(value, bool) else None
+    if axis is None:
+        raise ConfigError(f"axis must be 1, 2 or 3 (or x, y, z), got {value!r}"[:200], location)
+    return axis
 
 
 def elementary_rotation(axis: int, angle) -> Any:
@@ -273,22 +308,27 @@ def transfer_loads(force, moment, r, S):
 
 
 def parse_rotations(entries: Any, where: Callable[[Any], str]) -> tuple[tuple[int, float], ...]:
-    """Rotation sequence from YAML: a list of ``{axis: 1|2|3|x|y|z, angle_deg: ...}`` or of
-    named shorthands ``{sweep_deg}``, ``{dihedral_deg}``, ``{incidence_deg}`` is accepted by the
-    caller; this reads the explicit form. Angles are returned in rad."""
+    """Rotation sequence from YAML: a list of ``{axis: 1|2|3|x|y|z, angle_deg: ...}`` (or
+    ``angle`` in rad). Angles are returned in rad; ``where(k)`` locates entry ``k`` and
+    ``where(None)`` the list."""
+    if entries is not None and not isinstance(entries, (list, tuple)):
+        raise ConfigError(f"rotations must be a list of {{axis, angle_deg}}, got {entries!r}"[:200],
+                          where(None))
     out = []
     for k, entry in enumerate(entries or []):
         if not isinstance(entry, dict) or "axis" not in entry or not (
                 "angle_deg" in entry or "angle" in entry):
             raise ConfigError("each rotation needs 'axis' (1, 2, 3) and 'angle_deg' (or "
                               "'angle' in rad)", where(k))
-        axis = AXES.get(entry["axis"])
-        if axis is None:
-            raise ConfigError(f"rotation axis must be 1, 2 or 3, got {entry['axis']!r}", where(k))
+        if set(entry) - {"axis", "angle_deg", "angle"} or len(set(entry) & {"angle_deg", "angle"}) > 1:
+            raise ConfigError(f"a rotation has 'axis' and one of 'angle_deg', 'angle'; got fields "
+                              f"{', '.join(map(str, entry))}", where(k))
+        axis = axis_of(entry["axis"], entry.where("axis") if callable(getattr(entry, "where", None))
+                       else where(k))
         value = entry.get("angle_deg", entry.get("angle"))
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"rotation angle must be a number, got {value!r}", where(k))
-        out.append((axis, np.deg2rad(value) if "angle_deg" in entry else float(value)))
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise ConfigError(f"rotation angle must be a finite number, got {value!r}"[:200], where(k))
+        out.append((axis, np.deg2rad(float(value)) if "angle_deg" in entry else float(value)))
     return tuple(out)
 
 

@@ -52,8 +52,9 @@ from workbench.aircraft.airfoil import Airfoil, airfoil_from_mapping, load_airfo
 from workbench.aircraft.beam import (GAUSS_POINTS, GAUSS_WEIGHTS, Beam, ModalBeam, hermite,
                                      torsion_shape)
 from workbench.aircraft.beam_data import BeamData, LumpedMass, beam_data_from_mapping
+from workbench.aircraft.rotor import MAX_HARMONICS
 from workbench.aircraft.tree import Body, BodySpec, cross, rotation_matrix
-from workbench.config import where
+from workbench.config import as_integer, as_mapping, as_number, as_text, as_vector, check_keys, where
 from workbench.errors import ConfigError
 
 _V, _W, _PHI = (0, 1, 6, 7), (2, 3, 8, 9), (4, 5, 10)
@@ -94,6 +95,27 @@ def mirrored_data(data: BeamData) -> BeamData:
                     chord=data.chord, lumped_masses=lumps, source=data.source + " (mirrored)")
 
 
+def _flag(mapping, key: str, location: str) -> bool:
+    """An optional true/false field (default false)."""
+    value = mapping.get(key, False)
+    if not isinstance(value, bool):
+        raise ConfigError(f"expected true or false, got {value!r}"[:200], where(mapping, key, location))
+    return value
+
+
+def _flaperon(flap, length: float, location: str) -> tuple[float, float, float, float]:
+    """``(start, end, tau, moment factor)`` of a flaperon (Eqns. 2.119-2.125) from its mapping."""
+    check_keys(flap, ("start", "end", "chord_ratio"), location)
+    # the flap chord is a part of the chord (0 would divide the moment factor by zero)
+    ratio = as_number(flap, "chord_ratio", location, default=0.25, low=0.0, high=1.0, open_low=True)
+    start = as_number(flap, "start", location, default=0.0, low=0.0, high=length)
+    end = as_number(flap, "end", location, default=length, low=start, high=length)
+    theta_f = np.arccos(2 * ratio - 1)
+    tau = 1 - (theta_f - np.sin(theta_f)) / np.pi
+    moment = -(2 * np.sin(theta_f) - np.sin(2 * theta_f)) / (8 * (np.pi - theta_f + np.sin(theta_f)))
+    return start, end, tau, moment
+
+
 class Wing(Body):
     """A flexible wing (kind ``wing``).
 
@@ -117,61 +139,54 @@ class Wing(Body):
 
     def __init__(self, spec: BodySpec):
         super().__init__(spec)
-        d = spec.data
+        d, loc = spec.data, spec.location
         for key in d:
             if key not in _FIELDS:
                 raise ConfigError(f"unknown field {key!r} for a wing (allowed: "
-                                  f"{', '.join(_FIELDS)})", spec.location)
+                                  f"{', '.join(_FIELDS)})", where(d, key, loc))
         if "beam" not in d:
-            raise ConfigError("a wing needs its beam data (field beam)", spec.location)
+            raise ConfigError("a wing needs its beam data (field beam)", loc)
         self.data, self.options = beam_data_from_mapping(d["beam"])
-        self.mirror = bool(d.get("mirror", False))
+        self.mirror = _flag(d, "mirror", loc)
         self.sign = -1.0 if self.mirror else 1.0
-        self.mirror_of = d.get("mirror_of")
-        self.n_modes = int(d.get("n_modes", 3))
-        if self.n_modes < 0:
-            raise ConfigError(f"n_modes must be 0 (rigid wing) or more, got {self.n_modes}",
-                              spec.location)
-        self.damping_ratio = float(d.get("damping_ratio", 0.06))
-        self.trim_harmonics = int(d.get("trim_harmonics", 0))
-        aero = d.get("aero", {}) or {}
-        if not isinstance(aero, dict):
-            raise ConfigError("aero must be a mapping", spec.location)
-        unknown = sorted(set(aero) - set(_AERO_FIELDS))
+        self.mirror_of = as_text(d, "mirror_of", loc, default=None)
+        # a cantilevered beam of n elements has 6 n free DOFs, so at most that many modes
+        self.n_modes = as_integer(d, "n_modes", loc, default=3, low=0, high=6 * self.options["n_elements"])
+        self.damping_ratio = as_number(d, "damping_ratio", loc, default=0.06, low=0.0, high=1.0)
+        self.trim_harmonics = as_integer(d, "trim_harmonics", loc, default=0, low=0, high=MAX_HARMONICS)
+        aero = as_mapping(d, "aero", loc, default={})
+        at = where(d, "aero", loc)
+        unknown = sorted(set(aero) - set(_AERO_FIELDS), key=str)
         if unknown:
             raise ConfigError(f"unknown field {unknown[0]!r} in a wing's aero (allowed: "
-                              f"{', '.join(_AERO_FIELDS)})", where(aero, unknown[0],
-                                                                    spec.location))
+                              f"{', '.join(_AERO_FIELDS)})", where(aero, unknown[0], at))
         self.airfoil = self._airfoil(aero, spec) if "airfoil" in aero else None
         self.lift_slope = (self.airfoil.lift_slope if self.airfoil is not None
-                           else float(aero.get("lift_slope", 0.0)))
-        self.alpha0 = np.deg2rad(float(aero.get("alpha0_deg", 0.0)))
-        self.CD0 = float(aero.get("CD0", 0.0))
-        self.CM0 = float(aero.get("CM0", 0.0))
-        self.CD90 = None if aero.get("CD90") is None else float(aero["CD90"])
-        self.speed_of_sound = float(aero.get("speed_of_sound", 0.0))
-        wake = aero.get("wake")
-        if wake is not None and (not isinstance(wake, dict) or "rotor" not in wake
-                                 or not set(wake) <= {"rotor", "velocity_factor", "azimuth_deg"}):
-            raise ConfigError("aero.wake needs 'rotor' (the rotor body whose wake reaches the "
-                              "wing) and optionally 'velocity_factor', 'azimuth_deg'",
-                              spec.location)
-        self.wake = dict(wake) if wake else None
-        flap = aero.get("flaperon")
+                           else as_number(aero, "lift_slope", at, default=0.0, low=0.0))
+        self.alpha0 = np.deg2rad(as_number(aero, "alpha0_deg", at, default=0.0, low=-90.0, high=90.0))
+        self.CD0 = as_number(aero, "CD0", at, default=0.0, low=0.0)
+        self.CM0 = as_number(aero, "CM0", at, default=0.0)
+        self.CD90 = as_number(aero, "CD90", at, default=None, low=0.0)
+        self.speed_of_sound = as_number(aero, "speed_of_sound", at, default=0.0, low=0.0)
+        wake = as_mapping(aero, "wake", at, default=None)
+        if wake is not None:
+            check_keys(wake, ("rotor", "velocity_factor", "azimuth_deg"), where(aero, "wake", at))
+            where_wake = where(aero, "wake", at)
+            wake = {"rotor": as_text(wake, "rotor", where_wake),
+                    "velocity_factor": as_number(wake, "velocity_factor", where_wake, default=1.0, low=0.0),
+                    **({"azimuth_deg": as_number(wake, "azimuth_deg", where_wake)}
+                       if wake.get("azimuth_deg") is not None else {})}
+        self.wake = wake
+        flap = as_mapping(aero, "flaperon", at, default=None)
         self.flaperon = None
         if flap:
-            ratio = float(flap.get("chord_ratio", 0.25))
-            theta_f = np.arccos(2 * ratio - 1)
-            tau = 1 - (theta_f - np.sin(theta_f)) / np.pi
-            moment = -(2 * np.sin(theta_f) - np.sin(2 * theta_f)) / (
-                8 * (np.pi - theta_f + np.sin(theta_f)))
-            self.flaperon = (float(flap.get("start", 0.0)), float(flap.get("end", self.data.length)),
-                             tau, moment)
+            self.flaperon = _flaperon(flap, self.data.length, where(aero, "flaperon", at))
             self.actuators = (f"{self.name}.flaperon",)
-        self.gauges = dict(d.get("strain_gauges", {}) or {})
+        gauges = as_mapping(d, "strain_gauges", loc, default={})
+        self.gauges = {name: as_vector(gauges, name, 2, where(d, "strain_gauges", loc)) for name in gauges}
         if self.gauges and self.n_modes == 0:
             raise ConfigError("a rigid wing (n_modes: 0) has no root strain; remove "
-                              "strain_gauges or keep at least one mode", spec.location)
+                              "strain_gauges or keep at least one mode", loc)
         self.children_specs: list[BodySpec] = []
         self._modal = None
 
@@ -186,8 +201,11 @@ class Wing(Body):
         entry = aero["airfoil"]
         source = getattr(aero, "source", None)
         base = Path(source).parent if source and not str(source).startswith("<") else Path.cwd()
-        if isinstance(entry, str):
+        if isinstance(entry, str) and entry:
             return load_airfoil_file(base / entry)
+        if not isinstance(entry, dict):
+            raise ConfigError(f"aero.airfoil is a file name or an airfoil mapping, got {entry!r}"[:200],
+                              where(aero, "airfoil", spec.location))
         return airfoil_from_mapping(f"{spec.name}_airfoil", entry, base=base)
 
     # ----------------------------------------------------------------- set-up
