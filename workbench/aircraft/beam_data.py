@@ -45,6 +45,10 @@ REQUIRED_STATION_FIELDS = ("x", "mass_per_length", "EI_flap", "EI_lag", "GJ",
 OPTIONAL_STATION_FIELDS = {"flap_inertia_per_length": 0.0, "cg_offset": 0.0, "ac_offset": 0.0,
                            "twist": 0.0, "chord": 0.0}
 _POSITIVE_FIELDS = ("mass_per_length", "EI_flap", "EI_lag", "GJ", "polar_inertia_per_length")
+#: Range of beam lengths (m or ft): rotorcraft wings and blades are between a metre and tens of
+#: metres; the element matrices hold powers of the element length up to the cube, which
+#: overflow (or divide by zero) far outside this range.
+BEAM_LENGTH_RANGE = (1e-3, 1e3)
 
 
 @dataclass(frozen=True)
@@ -178,6 +182,16 @@ class BeamData:
             i = int(np.flatnonzero(steps <= 0.0)[0]) + 1
             raise ConfigError(f"stations must be strictly increasing: x = {x[i]:g} follows "
                               f"x = {x[i - 1]:g}", self._where("x", i))
+        low, high = BEAM_LENGTH_RANGE
+        if not low <= x[-1] <= high:
+            raise ConfigError(f"beam length {x[-1]:g} is outside {low:g} to {high:g} (m or ft): not a "
+                              f"wing or blade", self._where("x", x.size - 1))
+        for name in ("chord", "cg_offset", "ac_offset"):    # section sizes, squared in the loads
+            values = np.abs(getattr(self, name))
+            if np.any(values > high):
+                i = int(np.flatnonzero(values > high)[0])
+                raise ConfigError(f"{name} {values[i]:g} is beyond {high:g} (m or ft): not a section",
+                                  self._where(name, i))
         for name in _POSITIVE_FIELDS:
             values = getattr(self, name)
             if np.any(values <= 0.0):

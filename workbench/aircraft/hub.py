@@ -24,6 +24,20 @@ from workbench.config import as_integer, as_mapping, as_number, as_text, as_vect
 from workbench.errors import ConfigError
 
 
+#: Largest hub load component of a point-force rotor, N or lbf (N m, lbf ft for moments): the
+#: heaviest rotorcraft lift about 1e6 N; near the float range the residual overflows.
+MAX_HUB_LOAD = 1e12
+
+
+def _load(mapping: Any, key: str, location: str) -> tuple[float, float, float]:
+    """A 3-vector hub load (default zero), each component within :data:`MAX_HUB_LOAD`."""
+    value = as_vector(mapping, key, 3, location, default=(0.0, 0.0, 0.0))
+    if max(map(abs, value)) > MAX_HUB_LOAD:
+        raise ConfigError(f"expected components within +-{MAX_HUB_LOAD:g}, got {list(value)}",
+                          where(mapping, key, location))
+    return value
+
+
 class RotorModel(Protocol):
     """What a rotor model provides to the assembly.
 
@@ -97,7 +111,6 @@ class PointForceRotor:
         """From the YAML ``model: {type: point_force, force, moment, controls}``."""
         from workbench.aircraft.rotor import MAX_BLADES
 
-        zero = (0.0, 0.0, 0.0)
         controls = as_mapping(data, "controls", location, default={})
         loads = {}
         for name, entry in controls.items():
@@ -105,13 +118,12 @@ class PointForceRotor:
             if not isinstance(name, str) or not name:
                 raise ConfigError(f"a control is named by text, got {name!r}", at)
             check_keys(entry, ("force", "moment"), at)
-            loads[name] = {key: as_vector(entry, key, 3, at, default=zero) for key in ("force", "moment")}
+            loads[name] = {key: _load(entry, key, at) for key in ("force", "moment")}
         direction = as_integer(data, "direction", location, default=1, low=-1, high=1)
         if direction == 0:
             raise ConfigError("direction must be 1 (counter-clockwise) or -1 (clockwise)",
                               where(data, "direction", location))
-        return cls(as_vector(data, "force", 3, location, default=zero),
-                   as_vector(data, "moment", 3, location, default=zero), loads,
+        return cls(_load(data, "force", location), _load(data, "moment", location), loads,
                    as_integer(data, "n_blades", location, default=3, low=1, high=MAX_BLADES),
                    as_number(data, "rotation_speed", location, default=0.0, low=0.0), direction)
 

@@ -1196,11 +1196,11 @@ def rotor_from_mapping(mapping: Any, base: Path | None = None) -> tuple[RotorDat
         options["n_modes"] = as_integer(structure, "n_modes", default=2, low=1,
                                         high=6 * beam_options["n_elements"])
         options["modal_damping"] = _number(structure, "modal_damping", 0.0, minimum=0.0, maximum=1.0)
-        options["beam"] = Beam(beam_data, name=options["name"] + "_blade", **beam_options)
         tip = beam_options["elastic_offset"] + beam_data.length * math.cos(beam_options["precone"])
         if abs(tip - radius) > 1e-6 * radius:
             raise ConfigError(f"beam ends at r = {tip:g}, not at the radius {radius:g}",
                               where(structure, "beam"))
+        options["beam"] = Beam(beam_data, name=options["name"] + "_blade", **beam_options)
     elif "structure" in mapping:
         raise ConfigError("structure is for hingeless rotors; set root: hingeless",
                           where(mapping, "structure"))

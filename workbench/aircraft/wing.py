@@ -51,7 +51,7 @@ import numpy as np
 from workbench.aircraft.airfoil import Airfoil, airfoil_from_mapping, load_airfoil_file
 from workbench.aircraft.beam import (GAUSS_POINTS, GAUSS_WEIGHTS, Beam, ModalBeam, hermite,
                                      torsion_shape)
-from workbench.aircraft.beam_data import BeamData, LumpedMass, beam_data_from_mapping
+from workbench.aircraft.beam_data import BEAM_LENGTH_RANGE, BeamData, LumpedMass, beam_data_from_mapping
 from workbench.aircraft.rotor import MAX_HARMONICS
 from workbench.aircraft.tree import Body, BodySpec, cross, rotation_matrix
 from workbench.config import as_integer, as_mapping, as_number, as_text, as_vector, check_keys, where
@@ -184,6 +184,11 @@ class Wing(Body):
             self.actuators = (f"{self.name}.flaperon",)
         gauges = as_mapping(d, "strain_gauges", loc, default={})
         self.gauges = {name: as_vector(gauges, name, 2, where(d, "strain_gauges", loc)) for name in gauges}
+        for name, offset in self.gauges.items():     # on the section, whose sizes are bounded
+            if max(map(abs, offset)) > BEAM_LENGTH_RANGE[1]:
+                raise ConfigError(f"a strain gauge sits on the section: offsets within "
+                                  f"+-{BEAM_LENGTH_RANGE[1]:g}, got {list(offset)}",
+                                  where(gauges, name, loc))
         if self.gauges and self.n_modes == 0:
             raise ConfigError("a rigid wing (n_modes: 0) has no root strain; remove "
                               "strain_gauges or keep at least one mode", loc)
