@@ -12,7 +12,6 @@ import pytest
 from matplotlib.lines import Line2D
 from matplotlib.patches import Polygon
 
-from workbench.lti.linear_model import LinearModel
 from workbench.report import plots as P
 from workbench.specs.core import nichols_gauge
 
@@ -135,29 +134,6 @@ def test_command_response_scales_to_degrees():
     assert lines["A"].get_ydata()[0] == pytest.approx(20 * math.log10(0.2 * 180 / math.pi), abs=1e-3)
     assert lines["Command model"].get_linestyle() == "--"
     assert "deg/in" in ax_m.get_ylabel()
-
-
-def test_simulate_step_first_order_and_python_control():
-    T = 0.7
-    m = LinearModel([[-1.0 / T]], [[1.0 / T]], [[1.0]], name="lag")
-    t = np.linspace(0.0, 5.0, 501)
-    y = P.simulate_step(m, t)[:, 0]
-    np.testing.assert_allclose(y, 1.0 - np.exp(-t / T), atol=1e-12)
-    # a delay shifts the step exactly
-    yd = P.simulate_step(m, t, delay=0.3)[:, 0]
-    np.testing.assert_allclose(yd, np.where(t >= 0.3, 1.0 - np.exp(-(t - 0.3) / T), 0.0), atol=1e-9)
-    # a lightly damped second-order mode with feedthrough against python-control
-    A = np.array([[0.0, 1.0], [-16.6 ** 2, -2 * 0.05 * 16.6]])
-    B = np.array([[0.0], [1.0]])
-    C = np.array([[1.0, 0.0], [0.0, 1.0]])
-    D = np.array([[0.0], [0.5]])
-    m2 = LinearModel(A, B, C, D, inputs=["u"], outputs=["x", "xdot"])
-    t = np.linspace(0.0, 3.0, 3001)
-    y2 = P.simulate_step(m2, t, "u", ["x", "xdot"], amplitude=2.0)
-    ref = control.forced_response(control.ss(A, B, C, D), t, 2.0 * np.ones_like(t)).outputs
-    np.testing.assert_allclose(y2.T, ref, atol=1e-6 * np.max(np.abs(ref)))
-    with pytest.raises(ValueError):
-        P.simulate_step(m, np.array([0.0, 0.1, 0.3]))
 
 
 def test_disturbance_marks_first_order_drb():

@@ -41,6 +41,7 @@ import numpy as np
 
 from workbench.config import load_yaml, plain
 from workbench.errors import WorkbenchError
+from workbench.lti.time_response import step_response
 
 #: Rigid-body and structural frequency ranges (rad/s) when the design has no margin spec.
 LOW_RANGE = (0.1, 12.0)
@@ -654,8 +655,6 @@ def _step(design, analysis, axis):
     ``(t, y, y_command)`` (s, the model's response units per unit of the stick; ``y_command``
     None when the path has no command-model output) or None when the architecture has no such
     model."""
-    from workbench.report.plots import simulate_step
-
     arch = getattr(design, "architecture", None)
     if arch is None or not hasattr(arch, "loop_model"):
         return None
@@ -664,5 +663,5 @@ def _step(design, analysis, axis):
     except WorkbenchError:
         return None
     t = np.arange(0.0, STEP_DURATION + STEP_DT / 2, STEP_DT)
-    y = simulate_step(model, t, 0, list(range(min(2, model.n_outputs))))
+    y = step_response(model, t, 0, list(range(min(2, model.n_outputs))))
     return t, y[:, 0], (y[:, 1] if y.shape[1] > 1 else None)
