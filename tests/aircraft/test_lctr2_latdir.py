@@ -130,25 +130,10 @@ def _tip_group_first_moment() -> float:
 
 @pytest.mark.slow
 def test_side_force_row_has_the_signs_of_eqn_5_34(reduced):
-    """Eqn 5.34: Y_v -0.0778, Y_p -4.75, Y_r +0.853, Y_eta_dot 2.04, Y_eta 102, Y_dlat -0.375,
-    Y_dped -0.528: every sign.
-
-    In the multi-body form the fuselage side force per unit modal motion is the lateral
-    inertial coupling of the tip groups: with the right wing up (eta > 0) both tips roll left,
-    so each tip group's mass moves by -(slope) x (its first moment about the elastic axis) and
-    the fuselage recoils the other way; with eta_ddot ~ -omega^2 eta that makes
-    ``sign(Y_eta) = -sign(first moment)``: Y_eta > 0 needs the tip group's mass centre below
-    the elastic axis (independent check below, from the model data); the same coupling times
-    the modal row's eta_p, eta_dlat, eta_dped gives Y_p, Y_dlat, Y_dped their sign.
-
-    Y_r > 0 (ours +0.11, [D] +0.853) depends on the yaw rate's component across the shafts:
-    a yaw rate is also a roll rate of each hub about its own shaft frame, of the sign of the
-    shaft tilt, whose hingeless-rotor damping moment adds to (tilted aft) or cancels (tilted
-    forward) the wing bending of the rotor-speed thrust differential; eta_r is negative at every
-    tilt tried (-0.09 with the shafts 4 deg forward, -0.26 vertical, -0.36 at 2.3 deg aft, all
-    before the other data changes of the model file) and the coupling above turns a large enough
-    eta_r into Y_r > 0 (-0.09, +0.19, +0.36). [D]'s Y_r magnitude and its rigid-body one do not
-    come from one model (test_dissertation_models_obey_the_multibody_identity)."""
+    """Eqn 5.34's side-force row (Y_v -0.0778, Y_p -4.75, Y_r +0.853, Y_eta_dot 2.04, Y_eta 102,
+    Y_dlat -0.375, Y_dped -0.528): every sign; ``sign(Y_eta) = -sign(first moment of the tip
+    group about the elastic axis)`` from the model data (inertial coupling); Y_eta and Y_p
+    within 30 %. Why each sign holds, and why Y_r's magnitude cannot: docs/validation_lctr2_latdir.md."""
     Y = _row(reduced, "v")
     for column, value in MB_534["v"].items():
         assert np.sign(_entry(reduced, "v", column)) == np.sign(value), column
@@ -213,31 +198,10 @@ def _side_force_couplings(rigid, multibody) -> list[float]:
 
 
 def test_dissertation_models_obey_the_multibody_identity():
-    """Eqns 5.34 and 5.37 against the multi-body identity, on the published numbers only.
-
-    With generalized coordinates (fuselage motion q_r, modal coordinate eta) and mass matrix
-    [[M_rr, M_re], [M_er, m_e]], the fuselage rows of the multi-body form read
-    M_rr a_r + M_re eta_ddot = F_r. If F_r is the force of the undeformed aircraft in both
-    models (no fuselage force proportional to eta or eta_dot: the rigid model is
-    a_rig = M_rr^-1 F_r), then for every rigid-body state and stick column x
-
-        A_mb[row, x] = A_rig[row, x] - g_row * A_mb[eta, x],   g = M_rr^-1 M_re,
-
-    and, the modal stiffness acting on eta alone, g_row = -A_mb[row, eta] / A_mb[eta, eta]
-    (Y_eta, L_eta, N_eta over -omega^2). Limiting case: a fuselage decoupled from the mode
-    (g = 0) gives A_mb = A_rig. The eta_dot column is not covered (aerodynamic modal damping
-    forces the fuselage too: L_eta_dot is -1.73, the identity's -2.20).
-
-    [D]'s roll and yaw rows obey it: every L entry within 0.02 rad/s^2 per unit (largest miss
-    L_p, 0.019; g_L = -0.59) and every N entry within 0.008 (g_N = +0.014). The side-force row
-    needs a g_v of its own, because the thrust tilts with the wing-tip slope (a fuselage force
-    proportional to eta, which biases Y_eta): the p and dped columns agree on g_v = 0.51. With
-    it the identity predicts Y_r,mb = -1.28 - 0.51 (-0.541) = -1.00 against the +0.853 of
-    Eqn 5.34 (and the static-elastic +0.653 of Eqn 5.38 follows the +0.853): a residual of
-    1.85, where the same construction on our model leaves at most 0.15 in any side-force entry
-    (test_our_side_force_row_obeys_the_identity). So the two printed Y_r are very unlikely to
-    come from one model; we match the sign of each (ours: rigid -0.15, multi-body +0.11) but
-    not the magnitude of both."""
+    """Eqns 5.34 and 5.37 against the multi-body identity ``A_mb[row, x] = A_rig[row, x] - g_row
+    A_mb[eta, x]``, ``g_row = -A_mb[row, eta] / A_mb[eta, eta]``, on the published numbers only:
+    the roll and yaw rows obey it (within 0.02 and 0.008), the side-force row's Y_r does not
+    (residual 1.85). Derivation and reading: docs/validation_lctr2_latdir.md."""
     mb, rg = load_model("hover_latdir_multibody"), load_model("hover_latdir_rigid")
     omega2 = -_entry(mb, "eta_dot", "eta")
     coupling = {row: _entry(mb, row, "eta") / omega2 for row in ("v", "p", "r")}
@@ -273,23 +237,9 @@ def test_our_side_force_row_obeys_the_identity(reduced, rigid):
 @pytest.mark.slow
 def test_roll_residuals_L_r_and_L_dlat(reduced, rigid):
     """NOT met: L_r,mb = -0.061 and L_dlat,mb = +0.0175 (Eqn 5.34); ours +0.077 and -0.021
-    (regression pins of the measured values, 20 %).
-
-    Both are small fuselage-only residuals: by the multi-body identity (previous test, and
-    checked on our model here, within 0.015) L_x,mb = L_x,rig + |g_L| eta_x, a rigid-body roll
-    derivative nearly cancelled by the modal response times g_L = -0.65 (ours; [D] -0.59), so
-    ``sign(L_x,mb) = sign(L_x,rig) sign(eta_x / L_x,rig - 1 / g_L)`` (g_L < 0): [D] has eta_dlat / L_dlat,rig = -1.81 and
-    eta_r / L_r,rig = -2.12 against 1 / g_L = -1.69 (over-cancelled, positive and negative
-    residuals); ours -1.40 and -1.02 against -1.55 (under-cancelled). Our rigid parts agree
-    with Eqn 5.37 (L_dlat -0.229 by the gearing, L_r +0.25 against +0.255) and eta_p / L_p,rig
-    does (-2.99 against -2.96), so the gap is in how much a thrust differential at the tips
-    bends the wing per unit of the roll it gives the aircraft (the wing's modal mass against
-    the roll inertia), and for yaw rate in the rotor's lateral flapping: tip-group and blade data
-    [D] does not print. Searched (tests/benchmarks/lctr2_tuning.py): nacelle rolling inertia,
-    CG height and mass, blade mass (Lock number), lag frequency 0.8-2.3/rev, wing mass; the
-    ratio for lateral stick stayed within -1.17 to -1.41 (-1.49 with an implausible 6.5 slug/ft
-    wing). The last assertion restates the sign failure through that criterion (it holds once
-    the identity does); the identity check on our model is the independent part."""
+    (regression pins of the measured values, 20 %). The independent part: our model obeys the
+    multi-body identity (within 0.015), so both are rigid-body terms nearly cancelled by the
+    modal response; what was searched: docs/validation_lctr2_latdir.md."""
     L_mb = {x: _entry(reduced, "p", x) for x in COLUMNS}
     assert L_mb["r"] == pytest.approx(0.077, rel=0.20)
     assert L_mb["dlat"] == pytest.approx(-0.021, rel=0.20)
