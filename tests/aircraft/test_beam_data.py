@@ -4,8 +4,9 @@ import textwrap
 import numpy as np
 import pytest
 
-from workbench.aircraft.beam import Beam, ModalBeam, uniform_beam
+from workbench.aircraft.beam import Beam, uniform_beam
 from workbench.aircraft.beam_data import BeamData, load_beam_data
+from workbench.aircraft.modal_beam import ModalBeam
 from workbench.errors import ConfigError, ModelError, WorkbenchError
 
 GOOD = """\

@@ -2,8 +2,9 @@
 import numpy as np
 import pytest
 
-from workbench.aircraft.beam import Beam, ModalBeam, uniform_beam
+from workbench.aircraft.beam import Beam, uniform_beam
 from workbench.aircraft.beam_data import BeamData, LumpedMass
+from workbench.aircraft.modal_beam import ModalBeam
 
 
 def central_difference_matrices(beam, rotation_speed, pitch, step=1e-5):

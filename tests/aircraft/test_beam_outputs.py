@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from workbench.aircraft.beam import ModalBeam, uniform_beam
+from workbench.aircraft.beam import uniform_beam
+from workbench.aircraft.modal_beam import ModalBeam
 
 L, m, EI, EI_LAG, GJ = 2.0, 3.0, 50.0, 120.0, 40.0
 

@@ -3,8 +3,10 @@
 import numpy as np
 import pytest
 
-from workbench.aircraft.beam import ModalBeam, hermite, uniform_beam
+from workbench.aircraft.beam import uniform_beam
 from workbench.aircraft.beam_data import LumpedMass
+from workbench.aircraft.beam_element import hermite
+from workbench.aircraft.modal_beam import ModalBeam
 
 M_L, L, E = 10.0, 5.0, 0.5             # kg/m, m, elastic offset m
 CG, POLAR, FLAP = 0.1, 0.3, 0.1        # m, kg m, kg m

@@ -177,7 +177,7 @@ def _sections(aircraft, x0, name, azimuth_deg=None):
     """Closed-form inputs per Gauss point of wing ``name`` in the undeformed aircraft: weight *
     chord (m^2), body y (m), radius ratio r, sin/cos of the azimuth, wake speed v (m/s)."""
     import casadi as ca
-    from workbench.aircraft.beam import GAUSS_WEIGHTS
+    from workbench.aircraft.beam_element import GAUSS_WEIGHTS
     wing = aircraft.bodies[name]
     motion, hub = aircraft.motions[name], aircraft.motions[wing.wake["rotor"]]
     model = aircraft.bodies[wing.wake["rotor"]].model
@@ -253,7 +253,7 @@ def test_download_elastic_velocity_is_relative(dry):
     modal velocity moves each section along the shaft at ``phi_z xi_dot`` and changes the
     download by ``-rho c C_D90 v phi_z`` per span (the wake speed minus the section's own)."""
     import casadi as ca
-    from workbench.aircraft.beam import GAUSS_WEIGHTS
+    from workbench.aircraft.beam_element import GAUSS_WEIGHTS
     aircraft = _variant(1.0)
     result = trim(aircraft, TrimCondition())
     x0 = result.point.x[0].copy()

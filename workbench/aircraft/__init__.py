@@ -7,9 +7,11 @@ Public: :func:`load_aircraft` (an aircraft model file), :func:`trim` at a
 :func:`load_beam_data`).
 """
 from workbench.aircraft.aircraft_data import load_aircraft
-from workbench.aircraft.beam import Beam, BeamModes, ModalBeam, uniform_beam
+from workbench.aircraft.beam import Beam, uniform_beam
 from workbench.aircraft.beam_data import BeamData, LumpedMass, load_beam_data
+from workbench.aircraft.beam_modes import BeamModes
 from workbench.aircraft.linearize import linearize
+from workbench.aircraft.modal_beam import ModalBeam
 from workbench.aircraft.trim import TrimCondition, TrimResult, trim
 
 __all__ = ["load_aircraft", "trim", "TrimCondition", "TrimResult", "linearize", "Beam", "BeamModes",

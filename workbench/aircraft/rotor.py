@@ -360,7 +360,9 @@ class ElasticBlade:
     """
 
     def __init__(self, data: RotorData):
-        from workbench.aircraft.beam import BeamModes, ModalBeam, hermite, torsion_shape
+        from workbench.aircraft.beam_element import hermite, torsion_shape
+        from workbench.aircraft.beam_modes import BeamModes
+        from workbench.aircraft.modal_beam import ModalBeam
 
         beam = data.beam
         self.data = data

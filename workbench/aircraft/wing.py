@@ -49,8 +49,9 @@ import casadi as ca
 import numpy as np
 
 from workbench.aircraft.airfoil import Airfoil, airfoil_from_mapping, load_airfoil_file
-from workbench.aircraft.beam import (GAUSS_POINTS, GAUSS_WEIGHTS, Beam, ModalBeam, hermite,
-                                     torsion_shape)
+from workbench.aircraft.beam import Beam
+from workbench.aircraft.beam_element import GAUSS_POINTS, GAUSS_WEIGHTS, hermite, torsion_shape
+from workbench.aircraft.modal_beam import ModalBeam
 from workbench.aircraft.beam_data import BEAM_LENGTH_RANGE, BeamData, LumpedMass, beam_data_from_mapping
 from workbench.aircraft.rotor import MAX_HARMONICS
 from workbench.aircraft.tree import Body, BodySpec, cross, rotation_matrix
