@@ -1,4 +1,5 @@
-"""Structural-coupling tools of Chapter 5 (workbench.lti.structural) against the dissertation.
+"""Structural-coupling tools of Chapter 5 (workbench.lti.structural, .mean_axis, .hybrid_flexible)
+against the dissertation.
 
 Independent sources: the printed equations of Chapter 5 (flex factors 5.39, 5.47, 5.61, 5.65;
 influence coefficients 5.45, 5.50, 5.51, 5.63; the high-frequency asymptote 5.68), the
@@ -14,15 +15,14 @@ import scipy.signal
 
 from workbench.errors import ModelError, SignalError, WorkbenchError
 from workbench.lti import LinearModel, load_model
+from workbench.lti.hybrid_flexible import to_decoupled, to_hybrid_flexible
+from workbench.lti.mean_axis import to_mean_axis
 from workbench.lti.structural import (
     flex_factors,
     high_frequency_asymptote,
     influence_coefficient,
     stability_derivatives,
     structural_mode,
-    to_decoupled,
-    to_hybrid_flexible,
-    to_mean_axis,
     with_derivatives,
 )
 
