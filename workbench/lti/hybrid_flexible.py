@@ -110,7 +110,7 @@ def to_decoupled(multibody: LinearModel, rigid: LinearModel | None = None, *, mo
 def _output_form(model, rigid, mode, measured, method, static_elastic, name, decoupled,
                  mean_axis_options):
     """The hybrid-flexible (``decoupled=False``) or decoupled model; see those functions."""
-    func = "todecoupled" if decoupled else "to_hybrid_flexible"
+    func = "to_decoupled" if decoupled else "to_hybrid_flexible"
     structure = "decoupled" if decoupled else "hybrid_flexible"
     source = model
     if rigid is not None:
