@@ -7,7 +7,7 @@ import pytest
 import scipy.linalg as sla
 
 from workbench.lti import LinearModel
-from workbench.specs import core
+from workbench.specs.stability import stability_margins
 
 
 def flexible_loop(n_modes=49, seed=11):
@@ -47,7 +47,7 @@ def test_flexible_loop_has_100_states_and_several_crossings():
     model = flexible_loop()
     assert model.n_states == 100
     wc_bf, w180_bf, _ = brute_force_cached(400_000)
-    out = core.stability_margins(model, w_range=(0.05, 300.0))
+    out = stability_margins(model, w_range=(0.05, 300.0))
     assert len(wc_bf) >= 3 and len(w180_bf) >= 3
     assert len(out["crossover_frequencies"]) == len(wc_bf)
     assert len(out["gain_margin_frequencies"]) == len(w180_bf)
@@ -74,5 +74,5 @@ def test_python_control_fails_where_the_core_does_not():
     except (np.linalg.LinAlgError, ValueError, FloatingPointError):
         python_control_ok = False
     assert not python_control_ok
-    out = core.stability_margins(model, w_range=(0.05, 300.0))
+    out = stability_margins(model, w_range=(0.05, 300.0))
     assert len(out["crossover_frequencies"]) == len(wc_bf)

@@ -7,7 +7,15 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 
 from workbench.control.analysis import Response
 from workbench.lti import LinearModel
-from workbench.specs import core, get_spec_class, list_specs
+from workbench.specs import get_spec_class, list_specs
+from workbench.specs.bandwidth import attitude_bandwidth
+from workbench.specs.disturbance import disturbance_rejection
+from workbench.specs.loes import first_order_loes
+from workbench.specs.model_following import model_following_cost
+from workbench.specs.nichols import nichols_margin
+from workbench.specs.olop import rate_limit_onset
+from workbench.specs.rms import rms
+from workbench.specs.stability import stability_margins
 from workbench.specs.base import OneDimensionalSpec, level_of
 
 SETTINGS = settings(max_examples=25, deadline=None, derandomize=True,
@@ -87,15 +95,15 @@ class ModelAnalysis:
 @given(systems(max_states=6))
 def test_cores_never_raise_unexpected_exceptions(model):
     from workbench.errors import WorkbenchError
-    for fn in (lambda: core.stability_margins(model, (0.01, 100.0)),
-               lambda: core.nichols_margin(model, 6.0, 45.0, (0.01, 100.0), level23=(3.0, 22.5)),
-               lambda: core.nichols_margin(model, 6.0, 45.0, (0.01, 100.0), shape="diamond"),
-               lambda: core.attitude_bandwidth(model, (0.01, 100.0)),
-               lambda: core.disturbance_rejection(model, (0.01, 100.0)),
-               lambda: core.rms(model, (1.0, 100.0)),
-               lambda: core.model_following_cost(model, lambda w: 1 / (1j * w + 1), (0.1, 10.0)),
-               lambda: core.first_order_loes(model, (0.1, 10.0)),
-               lambda: core.rate_limit_onset(model, 1.0, 1.0)):
+    for fn in (lambda: stability_margins(model, (0.01, 100.0)),
+               lambda: nichols_margin(model, 6.0, 45.0, (0.01, 100.0), level23=(3.0, 22.5)),
+               lambda: nichols_margin(model, 6.0, 45.0, (0.01, 100.0), shape="diamond"),
+               lambda: attitude_bandwidth(model, (0.01, 100.0)),
+               lambda: disturbance_rejection(model, (0.01, 100.0)),
+               lambda: rms(model, (1.0, 100.0)),
+               lambda: model_following_cost(model, lambda w: 1 / (1j * w + 1), (0.1, 10.0)),
+               lambda: first_order_loes(model, (0.1, 10.0)),
+               lambda: rate_limit_onset(model, 1.0, 1.0)):
         try:
             out = fn()
         except WorkbenchError:
@@ -179,14 +187,14 @@ def test_bad_inputs_are_located_errors():
     from workbench.errors import SpecError
     m = LinearModel(np.eye(2) * -1, np.ones((2, 2)), np.ones((1, 2)))
     with pytest.raises(SpecError, match="SISO"):
-        core.stability_margins(m)
+        stability_margins(m)
     with pytest.raises(SpecError, match="0 < min < max"):
-        core.rms(lambda w: np.ones_like(w), (10.0, 1.0))
+        rms(lambda w: np.ones_like(w), (10.0, 1.0))
     with pytest.raises(SpecError, match="increasing"):
-        core.disturbance_rejection((np.array([2.0, 1.0]), np.array([1.0, 1.0])))
+        disturbance_rejection((np.array([2.0, 1.0]), np.array([1.0, 1.0])))
     with pytest.raises(SpecError, match="sizes differ"):
-        core.disturbance_rejection((np.array([1.0, 2.0, 3.0]), np.array([1.0, 1.0])))
+        disturbance_rejection((np.array([1.0, 2.0, 3.0]), np.array([1.0, 1.0])))
     with pytest.raises(SpecError, match="shape"):
-        core.nichols_margin(lambda w: 0.5 * np.ones_like(w), 6, 45, (0.1, 10), shape="circle")
+        nichols_margin(lambda w: 0.5 * np.ones_like(w), 6, 45, (0.1, 10), shape="circle")
     with pytest.raises(SpecError, match="no derivative"):
-        core.stability_margins(lambda w: 1 / (1j * w), (0.1, 10), gradient=True)
+        stability_margins(lambda w: 1 / (1j * w), (0.1, 10), gradient=True)

@@ -30,7 +30,7 @@ import numpy as np
 import pytest
 
 from workbench.lti.frequency_response import MODAL_CONDITION_LIMIT
-from workbench.specs.core import MAXIMIZE_TOL
+from workbench.specs.frequency_function import MAXIMIZE_TOL
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(__file__).resolve().parent / "data" / "speed_regression_values.json"

@@ -164,7 +164,7 @@ def design_row(design, x, evaluation=None) -> dict[str, Any]:
     dict
     """
     from workbench.errors import WorkbenchError
-    from workbench.specs import core
+    from workbench.specs.rms import rms
     from workbench.specs.base import analysis_path
 
     x = np.asarray(x, float)
@@ -188,7 +188,7 @@ def design_row(design, x, evaluation=None) -> dict[str, Any]:
             path = analysis_path(analysis, "turbulence_actuator", axis)
         except WorkbenchError:
             continue
-        row[f"actuator_rms:{axis}"] = float(core.rms(path, ACTUATOR_RMS_RANGE)["rms"])
+        row[f"actuator_rms:{axis}"] = float(rms(path, ACTUATOR_RMS_RANGE)["rms"])
     closed = analysis.closed_loop() if hasattr(analysis, "closed_loop") else design.architecture.closed_loop(x)
     for mode, zeta in structural_mode_damping(design.plant, closed).items():
         row[f"damping:{mode}"] = zeta

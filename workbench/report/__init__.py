@@ -1,5 +1,9 @@
-"""workbench.report stage: the only plotting layer (Bode, Nichols with exclusion zones, spec
-windows, DMO figures) and the self-contained HTML report.
+"""workbench.report stage: the only plotting layer and the self-contained HTML report.
+
+Modules: ``plots`` (the figure primitives and the response figures: Bode, Nichols with exclusion
+zones, command, step, disturbance and strain responses), ``spec_windows`` (each spec's window,
+drawn from the data the spec describes it with), ``dmo_figures`` (the DMO sweep figures),
+``data`` (what the report shows of one result directory) and ``html`` (the page).
 
 Public: :func:`write_report` (one result directory, or a comparison of several).
 """

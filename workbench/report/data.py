@@ -7,7 +7,8 @@ again (``workbench.design.Design``) and evaluated at the stored gains, so the fi
 are exact at any frequency and never out of step with the code.
 
 Key figures (Tables 6.3-6.4 of the dissertation), per axis, all on exact analysis paths through
-:mod:`workbench.specs.core`:
+the spec families' maths (:mod:`workbench.specs.stability`, ``crossover``, ``bandwidth``,
+``loes``, ``disturbance``, ``rms``):
 
 - crossover ``wc`` (rad/s): the lowest gain crossover of the broken loop in the rigid-body range;
 - rigid PM/GM: smallest-magnitude phase and gain margins in the rigid-body range (footnote 1 of
@@ -22,8 +23,9 @@ Key figures (Tables 6.3-6.4 of the dissertation), per axis, all on exact analysi
   from the first design of the comparison.
 
 The rigid-body and structural ranges and zone sizes come from the design's NicMgG1 / NicMgSt
-(or StbMgG1 / StbMgG2) specs when it has them; otherwise 0.1-12 and 10-40 rad/s, 6 dB/45 deg and
-8 dB/60 deg (the dissertation's Table 6.1 and the captions of Figs 6.51-6.52).
+(or StbMgG1 / StbMgG2) specs when it has them; otherwise the margin table of the spec library
+(:data:`workbench.specs.margin_levels.MARGIN_LEVELS`: 0.1-12 and 10-40 rad/s, 6 dB/45 deg and
+8 dB/60 deg, the dissertation's Table 6.1 and the captions of Figs 6.51-6.52).
 
 Units of the stick -> response figures (:func:`axis_units`): the plant's units
 (``LinearModel.units``) of each axis's response signal and stick input, angles shown in degrees
@@ -42,13 +44,20 @@ import numpy as np
 from workbench.config import load_yaml, plain
 from workbench.errors import WorkbenchError
 from workbench.lti.time_response import step_response
+from workbench.specs import crossover, stability
+from workbench.specs.bandwidth import attitude_bandwidth
+from workbench.specs.disturbance import disturbance_rejection
+from workbench.specs.frequency_function import FrequencyFunction, NotEvaluable, integrated
+from workbench.specs.loes import first_order_loes
+from workbench.specs.margin_levels import margin_level
+from workbench.specs.rms import rms
 
 #: Rigid-body and structural frequency ranges (rad/s) when the design has no margin spec.
-LOW_RANGE = (0.1, 12.0)
-STRUCTURAL_RANGE = (10.0, 40.0)
+LOW_RANGE = margin_level("rigid", "w_range")
+STRUCTURAL_RANGE = margin_level("structural", "w_range")
 #: Exclusion zones (gm dB, pm deg, shape) when the design has no Nichols spec.
-LOW_ZONE = (6.0, 45.0, "ellipse")
-STRUCTURAL_ZONE = (8.0, 60.0, "ellipse")
+LOW_ZONE = (margin_level("rigid", "gm_level12"), margin_level("rigid", "pm_level12"), "ellipse")
+STRUCTURAL_ZONE = (margin_level("structural", "gm_level12"), margin_level("structural", "pm_level12"), "ellipse")
 #: Frequency span of the report's figures, rad/s, and base density (points per decade).
 W_SPAN = (0.01, 100.0)
 POINTS_PER_DECADE = 150
@@ -114,7 +123,7 @@ class DesignView:
         ``(spec id, spec, SpecResult)`` for the spec windows.
     dmo : pandas.DataFrame or None
     dmo_spec_labels : dict
-        DMO spec key -> :class:`workbench.report.plots.DmoSpecLabel` (the spec library's
+        DMO spec key -> :class:`workbench.report.dmo_figures.DmoSpecLabel` (the spec library's
         description, the requirement's units, strain RMS or not).
     dmo_structural_gains : list of str
         Gains of the design that act only in structural feedback paths.
@@ -188,8 +197,10 @@ def axis_ranges(specs, axis: str) -> AxisRanges:
         if name == "StbMgG2" and getattr(spec, "variant", None) is None:
             r.structural_band = float(_spec_param(spec, "gm_level12", r.structural_band))
         if name in ("NicMgG1", "NicMgSt"):
-            zone = (float(_spec_param(spec, "gm_level12", 6.0)), float(_spec_param(spec, "pm_level12", 45.0)),
-                    str(_spec_param(spec, "shape", "ellipse")))
+            default = LOW_ZONE if name == "NicMgG1" else STRUCTURAL_ZONE
+            zone = (float(_spec_param(spec, "gm_level12", default[0])),
+                    float(_spec_param(spec, "pm_level12", default[1])),
+                    str(_spec_param(spec, "shape", default[2])))
             if name == "NicMgG1":
                 r.low_zone = zone
             else:
@@ -198,8 +209,6 @@ def axis_ranges(specs, axis: str) -> AxisRanges:
 
 
 def _exact_path(analysis, kind, axis):
-    from workbench.specs.core import FrequencyFunction
-
     return FrequencyFunction(evaluate=lambda w: analysis.response(kind, axis, np.asarray(w, dtype=float)).value,
                              exact=True, name=f"{kind} {axis}")
 
@@ -210,9 +219,6 @@ def _finite(x):
 
 def key_figures(analysis, axis: str, ranges: AxisRanges, available: set) -> dict:
     """Table 6.3-6.4 figures of one axis (see module docstring); None where undefined."""
-    from workbench.specs import core
-    from workbench.specs import ranges as edge_rule
-
     out: dict[str, float | None] = {}
     if ("broken", axis) in available:
         # the margin specs' own rule and convention (workbench.specs.ranges): the crossover
@@ -220,33 +226,31 @@ def key_figures(analysis, axis: str, ranges: AxisRanges, available: set) -> dict
         L = _exact_path(analysis, "broken", axis)
         for label, w_range, band in (("rigid", ranges.low, ranges.low_band),
                                      ("structural", ranges.structural, ranges.structural_band)):
-            m = edge_rule.range_margins(L, w_range, band)
+            m = stability.range_margins(L, w_range, band)
             if label == "rigid":
                 try:
-                    out["crossover"] = edge_rule.loop_crossover(L, m)[0]
-                except core.NotEvaluable:
+                    out["crossover"] = crossover.loop_crossover(L, m)[0]
+                except NotEvaluable:
                     out["crossover"] = None
             out[f"pm_{label}"] = _finite(m["phase_margin_deg"])
             out[f"gm_{label}"] = _finite(m["gain_margin_db"])
             out[f"gm_{label}_upper"] = _finite(m["gain_margin_upper_db"])
             out[f"gm_{label}_lower"] = _finite(m["gain_margin_lower_db"])
-            out[f"margins_{label}"] = edge_rule.margin_text(m)
+            out[f"margins_{label}"] = stability.margin_text(m)
     if ("command", axis) in available:
         H = _exact_path(analysis, "command", axis)
         if axis in LOES_AXES:
-            fit = core.first_order_loes(H, (0.1, 10.0))
+            fit = first_order_loes(H, (0.1, 10.0))
             out["inverse_time_constant"] = 1.0 / fit["time_constant"] if fit["time_constant"] > 0 else None
             out["loes_delay"] = fit["delay"]
         else:
             if axis in RATE_AXES:
-                base = H
-                H = core.FrequencyFunction(evaluate=lambda w: base.value(w) / (1j * np.asarray(w)), exact=True,
-                                           name=f"command {axis} integrated")
-            bw = core.attitude_bandwidth(H, (0.01, 100.0), "rate" if axis in RATE_AXES else "attitude")
+                H = integrated(H)
+            bw = attitude_bandwidth(H, (0.01, 100.0), "rate" if axis in RATE_AXES else "attitude")
             out["bandwidth"] = _finite(bw["bandwidth"])
             out["phase_delay"] = _finite(bw["phase_delay"])
     if ("disturbance", axis) in available:
-        d = core.disturbance_rejection(_exact_path(analysis, "disturbance", axis), (0.01, 100.0))
+        d = disturbance_rejection(_exact_path(analysis, "disturbance", axis), (0.01, 100.0))
         out["drb"] = float(d["drb"])
         out["drp"] = float(d["drp_db"])
     return out
@@ -534,8 +538,6 @@ def collect(directory, label: str | None = None, load_design=None) -> DesignView
         if step is not None:
             view.steps[axis] = step
     if view.strain_axes:
-        from workbench.specs.core import rms
-
         view.key_figures["strain"] = {
             s: rms(_exact_path(analysis, "turbulence_strain", s), RMS_RANGE)["rms"] for s in view.strain_axes}
     for spec, res in spec_results(design, gains):
@@ -557,10 +559,10 @@ def collect(directory, label: str | None = None, load_design=None) -> DesignView
 
 
 def dmo_spec_labels(specs, keys) -> dict:
-    """DMO spec key -> :class:`workbench.report.plots.DmoSpecLabel` from the design's specs: the
+    """DMO spec key -> :class:`workbench.report.dmo_figures.DmoSpecLabel` from the design's specs: the
     spec library's description, the units of the Level 1/2 boundary (the ``required:`` column)
     and whether it is a strain RMS (``RmsAcG1`` on the turbulence -> strain path)."""
-    from workbench.report.plots import DmoSpecLabel, dmo_spec_label
+    from workbench.report.dmo_figures import DmoSpecLabel, dmo_spec_label
 
     by_key = {getattr(s, "id", f"{s.name}.{s.axis}"): s for s in specs}
     out = {}

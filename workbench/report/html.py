@@ -28,6 +28,8 @@ import numpy as np
 from workbench.config import atomic_write, check_writable
 from workbench.errors import WorkbenchError
 from workbench.report import plots as P
+from workbench.report.dmo_figures import dmo_figures, dmo_moving_gains
+from workbench.report.spec_windows import spec_window
 from workbench.report.data import RMS_RANGE, DesignView, axis_rule_units, collect
 
 SPEC_TYPE_ORDER = ("hard", "soft", "summed", "check")
@@ -350,21 +352,8 @@ def _spec_groups(views) -> list[dict]:
 
 
 def _spec_windows(view) -> list[str]:
-    out = []
-    for key, spec, res in view.spec_windows:
-        fig, ax = P.new_figure((3.6, 3.0))
-        drawn = False
-        if hasattr(spec, "plot"):
-            try:
-                spec.plot(res, ax=ax)
-                drawn = True
-            except NotImplementedError:
-                drawn = False
-        if not drawn:
-            fig, ax = P.new_figure((3.6, 1.6))
-            P.level_bar(res.normalized, f"{key} (normalized)", ax=ax)
-        out.append(_figure(fig, "spec", f"{key}: Level {getattr(res, 'level', '?')}"))
-    return out
+    return [_figure(spec_window(key, spec, res), "spec", f"{key}: Level {getattr(res, 'level', '?')}")
+            for key, spec, res in view.spec_windows]
 
 
 def _stage_figure(views, colors) -> str:
@@ -403,7 +392,7 @@ def _dmo_section(view) -> dict | None:
         return None
     try:
         figures = [_figure(f, "dmo", title, labels=[view.label])
-                   for title, f in P.dmo_figures(df, spec_labels=view.dmo_spec_labels,
+                   for title, f in dmo_figures(df, spec_labels=view.dmo_spec_labels,
                                                  structural_gains=view.dmo_structural_gains)]
     except ValueError as exc:
         raise WorkbenchError(f"DMO table: {exc}", str(view.directory / "dmo.csv")) from None
@@ -430,7 +419,7 @@ def _dmo_section(view) -> dict | None:
     def unit(key):
         return f" ({labels[key].unit})" if key in labels and labels[key].unit else ""
 
-    moving = P.dmo_moving_gains(df)
+    moving = dmo_moving_gains(df)
     structural = set(view.dmo_structural_gains)
     header = ["Step", "Margin (% of Level 2 width)", "Feasible"]
     for key in keys:

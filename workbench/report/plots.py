@@ -1,6 +1,10 @@
-"""Figures of the design report (and of the spec windows): matplotlib, Agg, inline SVG.
+"""The report's figure primitives and its response figures: matplotlib, inline SVG.
 
-One module draws every figure the report shows, in the planes the dissertation uses (Ch. 6):
+The only plotting layer of the workbench is this package (the spec library describes its windows
+as data and draws nothing). This module draws the figures of the design report in the planes
+the dissertation uses (Ch. 6) and holds the primitives the other figure modules build on
+(:func:`new_figure`, :func:`styled`, :func:`add_legend`, the colours, :func:`magnitude_db`,
+:func:`phase_deg` / :func:`loop_phase_deg`, :func:`exclusion_zone_outline`, the SVG output):
 
 - broken-loop Bode with crossovers and margins marked (Figs 6.11, 6.13, 6.15, 6.17);
 - Nichols charts over a frequency range with the exclusion zone(s) around (-180 deg, 0 dB)
@@ -9,22 +13,22 @@ One module draws every figure the report shows, in the planes the dissertation u
 - closed-loop response against the command model (Fig. 6.19) and step responses with the
   command model (Fig. 6.20);
 - disturbance (sensitivity) responses with DRB and DRP marked (Fig. 6.31);
-- strain responses to turbulence with their RMS (Eqn 6.8);
-- the DMO sweep figures (Figs 6.7-6.10) from a ``dmo.csv`` table.
+- strain responses to turbulence with their RMS (Eqn 6.8).
 
-Conventions: frequency in rad/s on a log axis; gain in dB (``20 log10 |H|``); phase in degrees,
-unwrapped along frequency from a first sample placed in (-270, 90] deg, so a type-1 loop starts
-near -90 deg and a command response near 0 deg; time in s. Every design keeps one colour across
-all figures (:func:`design_color` by its position in the comparison); the command model is
-black dashed; exclusion zones are red.
+The spec windows are drawn by :mod:`workbench.report.spec_windows`, the DMO sweep figures
+(Figs 6.7-6.10) by :mod:`workbench.report.dmo_figures`.
+
+Conventions: frequency in rad/s on a log axis; gain in dB (``20 log10 |H|``, floored at
+:data:`MAGNITUDE_FLOOR`); phase in degrees, unwrapped along frequency from a first sample placed
+in (-270, 90] deg, so a type-1 loop starts near -90 deg and a command response near 0 deg, and a
+loop's phase on the branch of :func:`loop_phase_deg` (its first crossover in (-360, 0]); time in
+s. Every design keeps one colour across all figures (:func:`design_color` by its position in the
+comparison); the command model is black dashed; exclusion zones are red.
 
 Figures are :class:`matplotlib.figure.Figure` objects made without pyplot (no global state, no
-interactive backend; the Agg/SVG canvases are used directly), so this module is safe to import
-from any process, and :func:`to_svg` makes the SVG text deterministic and its element ids unique
-per figure so that many figures can be inlined in one HTML page.
-
-This module imports only numpy, scipy, pandas, matplotlib and (lazily, for margin marks) the
-pure cores of :mod:`workbench.specs.core`, so the spec library can draw its windows with it.
+interactive backend, no backend switch; the Agg/SVG canvases are used directly), so this module
+is safe to import from any process, and :func:`to_svg` makes the SVG text deterministic and its
+element ids unique per figure so that many figures can be inlined in one HTML page.
 """
 from __future__ import annotations
 
@@ -35,12 +39,16 @@ import itertools
 import math
 import re
 from dataclasses import dataclass
-from typing import Iterable, Sequence
+from typing import Sequence
 
 import numpy as np
 from matplotlib import rc_context
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
+
+from workbench.specs.disturbance import disturbance_rejection
+from workbench.specs.rms import rms
+from workbench.specs.stability import stability_margins
 
 DEG = 180.0 / math.pi
 #: One colour per design in a comparison, by position (colour-blind-safe Okabe-Ito order, with
@@ -53,6 +61,9 @@ COMMAND_MODEL_STYLE = {"color": "black", "linestyle": "--", "linewidth": 1.2}
 ZONE_STYLE = {"facecolor": "#d62728", "alpha": 0.18, "edgecolor": "#d62728", "linewidth": 1.0}
 #: Level 1 / 2 / 3 colours (spec windows and the spec table).
 LEVEL_COLORS = {1: "#cfe8cf", 2: "#fbe3a6", 3: "#f4b6b6"}
+#: Smallest magnitude a figure draws (-400 dB): a zero of the response stays on the plot (the one
+#: dB floor of every figure, spec windows included).
+MAGNITUDE_FLOOR = 1e-20
 #: Default figure sizes, in.
 BODE_SIZE = (6.4, 4.6)
 SMALL_SIZE = (3.2, 2.6)
@@ -63,9 +74,9 @@ _RC = {"svg.fonttype": "none", "font.size": 8.0, "axes.titlesize": 9.0, "axes.la
 _svg_counter = itertools.count()
 
 
-def _styled(func):
-    """Run a figure builder inside the report's rc settings (fonts, grid), so legends and
-    ticks created anywhere in it use them."""
+def styled(func):
+    """Decorator: run a figure builder inside the report's rc settings (fonts, grid), so legends
+    and ticks created anywhere in it use them (every figure function of the report uses it)."""
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
         with rc_context(_RC):
@@ -155,7 +166,7 @@ class ExclusionZone:
     pm_deg : float
         Half-width in phase, deg (the phase-margin requirement).
     shape : {"ellipse", "diamond"}
-        Same reading as :func:`workbench.specs.core.nichols_gauge`.
+        Same reading as :func:`workbench.specs.nichols.nichols_gauge`.
     label : str
         Legend text.
     """
@@ -172,8 +183,8 @@ class ExclusionZone:
 
 # ---------------------------------------------------------------------------- conversions
 def magnitude_db(value) -> np.ndarray:
-    """``20 log10 |value|`` in dB (floored at -400 dB for zeros)."""
-    return 20.0 * np.log10(np.maximum(np.abs(np.asarray(value, dtype=complex)), 1e-20))
+    """``20 log10 |value|`` in dB, floored at :data:`MAGNITUDE_FLOOR` (-400 dB) for zeros."""
+    return 20.0 * np.log10(np.maximum(np.abs(np.asarray(value, dtype=complex)), MAGNITUDE_FLOOR))
 
 
 def phase_deg(value) -> np.ndarray:
@@ -311,16 +322,16 @@ def _freq_axis(ax, w_range=None):
         ax.set_xlim(*w_range)
 
 
-def _legend(ax, **kw):
+def add_legend(ax, **kw):
+    """The report's legend on ``ax`` (framed, ``loc`` default "best"), if anything is labelled."""
     handles, labels = ax.get_legend_handles_labels()
     if handles:
         ax.legend(loc=kw.pop("loc", "best"), frameon=True, framealpha=0.85, **kw)
 
 
 def _margins(curve: Curve, w_range):
-    """Every crossing of a sampled loop (workbench.specs.core.stability_margins on the data)."""
-    from workbench.specs.core import stability_margins
-
+    """Every crossing of a sampled loop (:func:`workbench.specs.stability.stability_margins` on
+    the data)."""
     c = curve.within(w_range)
     if c.w.size < 2:
         return None
@@ -345,7 +356,7 @@ def _interp_db(curve: Curve, w0: float) -> float:
 
 
 # ---------------------------------------------------------------------------- Bode
-@_styled
+@styled
 def bode(curves: Sequence[Curve], title: str = "", w_range=None, mark_margins: bool = True,
          magnitude_unit: str = "dB", size=BODE_SIZE) -> Figure:
     """Broken-loop Bode plot (gain dB and phase deg against rad/s) with margins marked.
@@ -418,12 +429,12 @@ def _finish_gain_phase(fig, ax_m, ax_p, gain_label: str, w_range, title: str):
     ax_p.set_ylabel("Phase (deg)")
     _freq_axis(ax_p, w_range)
     ax_m.set_title(title)
-    _legend(ax_m, loc="lower left")
+    add_legend(ax_m, loc="lower left")
     return fig
 
 
 # ---------------------------------------------------------------------------- Nichols
-@_styled
+@styled
 def nichols(curves: Sequence[Curve], zones: Sequence[ExclusionZone] = (), w_range=None,
             title: str = "", size=(4.4, 3.8), mark_frequencies: Sequence[float] = ()) -> Figure:
     """Nichols chart (gain dB against phase deg) over a frequency range, with exclusion zones.
@@ -483,12 +494,12 @@ def nichols(curves: Sequence[Curve], zones: Sequence[ExclusionZone] = (), w_rang
     rng = f" ({w_range[0]:g}–{w_range[1]:g} rad/s)" if w_range is not None else ""
     ax.set_title(f"{title}{rng}")
     ax.autoscale_view()
-    _legend(ax, loc="best")
+    add_legend(ax, loc="best")
     return fig
 
 
 # ---------------------------------------------------------------------------- closed loop
-@_styled
+@styled
 def command_response(curves: Sequence[Curve], command_model: Curve | Sequence[Curve] | None = None,
                      title: str = "", magnitude_unit: str = "deg/in", scale: float = DEG,
                      w_range=None, size=BODE_SIZE) -> Figure:
@@ -532,7 +543,7 @@ def command_response(curves: Sequence[Curve], command_model: Curve | Sequence[Cu
     return _finish_gain_phase(fig, ax_m, ax_p, f"Gain (dB re 1 {magnitude_unit})", w_range, title)
 
 
-@_styled
+@styled
 def step_responses(traces: Sequence[TimeTrace], command: TimeTrace | Sequence[TimeTrace] | None = None,
                    title: str = "", ylabel: str = "Response", size=(6.4, 3.0)) -> Figure:
     """Step responses of the designs with the command model's (Fig. 6.20).
@@ -562,19 +573,19 @@ def step_responses(traces: Sequence[TimeTrace], command: TimeTrace | Sequence[Ti
     ax.set_xlabel("Time (s)")
     ax.set_ylabel(ylabel)
     ax.set_title(title)
-    _legend(ax, loc="best")
+    add_legend(ax, loc="best")
     return fig
 
 
 # ---------------------------------------------------------------------------- disturbance, turbulence
-@_styled
+@styled
 def disturbance_responses(curves: Sequence[Curve], title: str = "", w_range=None,
                           size=(6.4, 3.2), drb_requirement: float | None = None,
                           drp_requirement_db: float | None = None) -> Figure:
     """Output-disturbance (sensitivity) gain with DRB and DRP marked (Fig. 6.31).
 
     DRB is where ``|S|`` first rises through -3 dB, DRP the peak of ``|S|``
-    (:func:`workbench.specs.core.disturbance_rejection` on the sampled data).
+    (:func:`workbench.specs.disturbance.disturbance_rejection` on the sampled data).
 
     Parameters
     ----------
@@ -589,8 +600,6 @@ def disturbance_responses(curves: Sequence[Curve], title: str = "", w_range=None
     -------
     Figure
     """
-    from workbench.specs.core import disturbance_rejection
-
     fig, ax = new_figure(size)
     for c in curves:
         cw = c.within(w_range)
@@ -611,17 +620,17 @@ def disturbance_responses(curves: Sequence[Curve], title: str = "", w_range=None
     ax.set_ylabel("Disturbance response gain (dB)")
     _freq_axis(ax, w_range)
     ax.set_title(title)
-    _legend(ax, loc="lower right")
+    add_legend(ax, loc="lower right")
     return fig
 
 
-@_styled
+@styled
 def strain_responses(curves: Sequence[Curve], title: str = "", unit: str = "strain per unit gust",
                      w_range=None, rms_range=(1.0, 100.0), size=(6.4, 3.2)) -> Figure:
     """Gain of turbulence -> wing-root strain, with each design's RMS in the legend.
 
     The RMS is Eqn 6.8, ``sqrt((1/pi) int |H|^2 dw)`` over ``rms_range`` (unit-intensity white
-    input; :func:`workbench.specs.core.rms` on the sampled data); the integration range is
+    input; :func:`workbench.specs.rms.rms` on the sampled data); the integration range is
     shaded.
 
     Parameters
@@ -637,8 +646,6 @@ def strain_responses(curves: Sequence[Curve], title: str = "", unit: str = "stra
     -------
     Figure
     """
-    from workbench.specs.core import rms
-
     fig, ax = new_figure(size)
     for c in curves:
         cw = c.within(w_range)
@@ -651,244 +658,5 @@ def strain_responses(curves: Sequence[Curve], title: str = "", unit: str = "stra
     ax.set_ylabel(f"Gain (dB re 1 {unit})")
     _freq_axis(ax, w_range)
     ax.set_title(title)
-    _legend(ax, loc="best")
+    add_legend(ax, loc="best")
     return fig
-
-
-# ---------------------------------------------------------------------------- spec windows
-@_styled
-def level_bar(normalized: float, title: str = "", ax=None, size=SMALL_SIZE) -> Figure:
-    """A one-dimensional spec window in the normalized plane: Level 1 (<= 0), Level 2 (0-1),
-    Level 3 (> 1) shaded, the design's value as a marker (the fallback for a spec without its
-    own window, and what a check-only scalar spec can reuse).
-
-    Parameters
-    ----------
-    normalized : float
-        The spec's normalized value (Level 1/2 boundary at 0, Level 2/3 at 1).
-    ax : matplotlib Axes, optional
-        Draw into it instead of a new figure.
-
-    Returns
-    -------
-    Figure
-    """
-    if ax is None:
-        fig, ax = new_figure((size[0], 1.4))
-    else:
-        fig = ax.figure
-    v = float(normalized)
-    lo = min(-1.0, v - 0.25) if math.isfinite(v) else -1.0
-    hi = max(2.0, v + 0.25) if math.isfinite(v) else 2.0
-    ax.axvspan(lo, 0.0, color=LEVEL_COLORS[1], label="Level 1")
-    ax.axvspan(0.0, 1.0, color=LEVEL_COLORS[2], label="Level 2")
-    ax.axvspan(1.0, hi, color=LEVEL_COLORS[3], label="Level 3")
-    if math.isfinite(v):
-        ax.plot([v], [0.5], "D", color="black", markersize=6)
-    ax.set_xlim(lo, hi)
-    ax.set_ylim(0, 1)
-    ax.set_yticks([])
-    ax.set_xlabel("Normalized value (-)")
-    ax.set_title(title)
-    ax.grid(False)
-    return fig
-
-
-# ---------------------------------------------------------------------------- DMO
-#: Column convention of ``dmo.csv`` read by the DMO figures (prefix ``kind:name``).
-DMO_COLUMNS = {
-    "step": "DMO step number (0 = nominal)",
-    "margin_percent": "design margin of the step, % of the Level 2 width",
-    "feasible": "every hard and soft spec Level 1 at this step (bool)",
-    "pareto": "the Pareto-optimal step of a DMO that reached its own end (bool)",
-    "raw:<spec key>": "spec raw value (e.g. raw:RmsAcG1.strain_beam)",
-    "normalized:<spec key>": "spec normalized value",
-    "required:<spec key>": "the Level 1 requirement (raw units) of a DMO spec at this step",
-    "gain:<name>": "gain value",
-    "actuator_rms:<axis>": "actuator RMS of an axis",
-    "damping:<mode>": "closed-loop damping ratio of a structural mode (-)",
-}
-
-
-def _columns(df, prefix: str) -> list[str]:
-    return [c for c in df.columns if str(c).startswith(prefix)]
-
-
-def _step_axis(ax, df):
-    ax.set_xlabel("DMO step (-)")
-    if "feasible" in df.columns:
-        bad = df[~df["feasible"].astype(bool)]
-        for s in bad["step"]:
-            ax.axvline(float(s), color="#d62728", linewidth=0.8, linestyle=":")
-
-
-@dataclass(frozen=True)
-class DmoSpecLabel:
-    """How the DMO figures and table name one of the DMO's specs (besides its key).
-
-    Attributes
-    ----------
-    description : str
-        The spec library's description (``"Disturbance rejection bandwidth"``).
-    unit : str
-        Units of its raw value and requirement (its Level 1/2 parameter's, ``"rad/s"``).
-    strain_rms : bool
-        A strain RMS (turbulence -> strain): drawn relative to step 0, as Fig. 6.7.
-    """
-
-    description: str = ""
-    unit: str = ""
-    strain_rms: bool = False
-
-
-def dmo_spec_label(key: str) -> DmoSpecLabel:
-    """The label of a DMO spec known by its key only: a strain RMS when it is an ``RmsAc``
-    spec on an output named like ``*strain*`` (the report passes the spec library's labels)."""
-    name, _, axis = key.partition(".")
-    return DmoSpecLabel(strain_rms=name.startswith("RmsAc") and "strain" in axis.lower())
-
-
-def dmo_moving_gains(df, rel_tol: float = 1e-6) -> list[str]:
-    """``gain:`` columns of a DMO table whose value changes over the steps (by more than
-    ``rel_tol`` of the larger of 1 and the gain's magnitude)."""
-    out = []
-    for col in _columns(df, "gain:"):
-        v = df[col].to_numpy(dtype=float)
-        v = v[np.isfinite(v)]
-        if v.size and float(np.ptp(v)) > rel_tol * max(1.0, float(np.max(np.abs(v)))):
-            out.append(col)
-    return out
-
-
-def dmo_value_label(keys: Sequence[str], labels: dict) -> tuple[str, bool]:
-    """Axis label of the DMO specs' values and whether they are drawn relative to step 0
-    (strain RMS as Fig. 6.7, and specs of different or unknown units); raw units otherwise."""
-    units = {labels[k].unit for k in keys}
-    if keys and all(labels[k].strain_rms for k in keys):
-        return "Strain RMS / step-0 RMS (-)", True
-    what = (labels[keys[0]].description or keys[0]) if len(keys) == 1 else "Requirement and achieved"
-    if len(units) != 1 or not next(iter(units)):
-        return f"{what} / step-0 value (-)", True
-    return f"{what} ({next(iter(units))})", False
-
-
-@_styled
-def dmo_figures(df, colors: Iterable[str] = DESIGN_COLORS, spec_labels: dict | None = None,
-                structural_gains: Iterable[str] | None = None) -> list[tuple[str, Figure]]:
-    """Figures 6.7-6.10 equivalents of a DMO sweep, titled by the DMO's own specs.
-
-    Reads the columns of :data:`DMO_COLUMNS`: design margin per step; each DMO spec's achieved
-    value (``raw:``) against its requirement (``required:``), as in Fig. 6.7 relative to the
-    step-0 achieved value for a strain RMS (and for specs of different units), else in the
-    spec's units; the gains that move over the steps (Fig. 6.8; "structural" only when every
-    one of them is); the DMO specs' values against actuator RMS (Fig. 6.9); structural mode
-    damping per step (Fig. 6.10). Steps that were infeasible are marked by dotted red lines.
-    Every title names the DMO specs by key (the DMO specs are the ``required:`` columns).
-
-    Parameters
-    ----------
-    df : pandas.DataFrame
-        One row per step, sorted or not.
-    colors : iterable of str
-    spec_labels : dict, optional
-        DMO spec key -> :class:`DmoSpecLabel` (description and units from the spec library;
-        default :func:`dmo_spec_label` of the key).
-    structural_gains : iterable of str, optional
-        Names of the gains in structural feedback paths (default: names containing ``str``).
-
-    Returns
-    -------
-    list of (title, Figure)
-        Titles ``"<subject> per step"`` and ``"<subject> vs actuator RMS"`` with the subject
-        ``"Strain RMS"`` for strain RMS specs, else the DMO spec keys.
-    """
-    if "step" not in df.columns:
-        raise ValueError("a DMO table needs a 'step' column")
-    df = df.sort_values("step").reset_index(drop=True)
-    colors = list(colors)
-    out = []
-    step = df["step"].to_numpy(dtype=float)
-    keys = [c.split(":", 1)[1] for c in _columns(df, "required:")]
-    labels = {k: (spec_labels or {}).get(k) or dmo_spec_label(k) for k in keys}
-    named = ", ".join(keys)
-    strain = bool(keys) and all(labels[k].strain_rms for k in keys)
-    subject = "Strain RMS" if strain else named
-    of_dmo = f"DMO of {named}" if keys else "DMO"
-    value_label, relative = dmo_value_label(keys, labels) if keys else ("", False)
-
-    def scale(key):
-        achieved = df.get(f"raw:{key}")
-        first = float(achieved.iloc[0]) if achieved is not None else float("nan")
-        return first if relative and math.isfinite(first) and first != 0 else 1.0
-
-    if "margin_percent" in df.columns:
-        fig, ax = new_figure((4.4, 3.0))
-        ax.plot(step, df["margin_percent"].to_numpy(dtype=float), "o-", color=colors[0])
-        ax.set_ylabel("Design margin (% of Level 2 width)")
-        _step_axis(ax, df)
-        ax.set_title(f"Design margin per step\n{of_dmo}")
-        out.append(("Design margin per step", fig))
-
-    if keys:
-        fig, ax = new_figure((4.4, 3.2))
-        for i, key in enumerate(keys):
-            achieved, ref, col = df.get(f"raw:{key}"), scale(key), colors[i % len(colors)]
-            ax.plot(step, df[f"required:{key}"].to_numpy(dtype=float) / ref, "--", color=col,
-                    label=f"{key} required")
-            if achieved is not None:
-                ax.plot(step, achieved.to_numpy(dtype=float) / ref, "o-", color=col,
-                        label=f"{key} achieved")
-        ax.set_ylabel(value_label)
-        _step_axis(ax, df)
-        ax.set_title(f"{named}: requirement and achieved" + (" (Fig. 6.7)" if strain else ""))
-        _legend(ax)
-        out.append((f"{subject} per step", fig))
-
-    gains = _columns(df, "gain:")
-    moving = dmo_moving_gains(df)
-    structural = (set(structural_gains) if structural_gains is not None else
-                  {g.split(":", 1)[1] for g in gains if "str" in g.split(":", 1)[1].lower()})
-    all_structural = bool(moving) and all(g.split(":", 1)[1] in structural for g in moving)
-    if gains:
-        fig, ax = new_figure((4.4, 3.2))
-        for i, g in enumerate(moving or gains):
-            name = g.split(":", 1)[1]
-            tag = " (structural)" if name in structural and not all_structural else ""
-            ax.plot(step, df[g].to_numpy(dtype=float), "o-", color=colors[i % len(colors)], label=name + tag)
-        ax.set_ylabel("Gain value (gain units)")
-        _step_axis(ax, df)
-        what = ("Structural gains" if all_structural else "Gains that move" if moving else
-                "Gains (none moved)")
-        ax.set_title(f"{what} per step" + (" (Fig. 6.8)" if all_structural else "") + f"\n{of_dmo}")
-        _legend(ax)
-        out.append((f"{'Structural gains' if all_structural else 'Gains'} per step", fig))
-
-    act = _columns(df, "actuator_rms:")
-    if act and keys:
-        fig, ax = new_figure((4.4, 3.2))
-        for i, key in enumerate(keys):
-            achieved = df.get(f"raw:{key}")
-            if achieved is None:
-                continue
-            for j, a in enumerate(act):
-                ax.plot(achieved.to_numpy(dtype=float) / scale(key), df[a].to_numpy(dtype=float), "o-",
-                        color=colors[(i * len(act) + j) % len(colors)],
-                        label=f"{a.split(':', 1)[1]} vs {key}")
-        ax.set_xlabel(value_label)
-        ax.set_ylabel("Actuator RMS (actuator units)")
-        ax.set_title(f"{named} vs actuator RMS" + (" (Fig. 6.9)" if strain else ""))
-        _legend(ax)
-        out.append((f"{subject} vs actuator RMS", fig))
-
-    damp = _columns(df, "damping:")
-    if damp:
-        fig, ax = new_figure((4.4, 3.2))
-        for i, d in enumerate(damp):
-            ax.plot(step, df[d].to_numpy(dtype=float), "o-", color=colors[i % len(colors)],
-                    label=d.split(":", 1)[1])
-        ax.set_ylabel("Damping ratio (-)")
-        _step_axis(ax, df)
-        ax.set_title(f"Structural mode damping per step (Fig. 6.10)\n{of_dmo}")
-        _legend(ax)
-        out.append(("Structural mode damping per step", fig))
-    return out

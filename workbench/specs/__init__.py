@@ -1,9 +1,13 @@
 """Handling-qualities specification library (Table 6.1 of the dissertation).
 
-``core`` holds the pure functions on frequency-response / LinearModel data; one module per family
-defines the Spec classes, registered by CONDUIT name (:func:`get_spec_class`); ``spec_set`` loads
-the YAML spec sets of ``specs/`` (the design stage reads them). The normalization rule and the Spec contract are documented in
-:mod:`workbench.specs.base`.
+``frequency_function`` holds the machinery every family measures with (frequency-response
+sources, scan grids, root refinement, maximisation, implicit / Danskin derivatives); one module
+per family holds its maths (pure functions on frequency-response / LinearModel data) and defines
+its Spec classes, registered by CONDUIT name (:func:`get_spec_class`); ``margin_levels`` is the
+one table of the broken-loop margin requirements; ``ranges`` the edge rule of the frequency-range
+specs; ``window`` the plain data of a spec's window (the report draws it; this stage draws
+nothing). ``library`` lists the specs for a user. The normalization rule and the Spec contract are
+documented in :mod:`workbench.specs.base`.
 """
 from workbench.specs.base import (ABSENT_COMPONENT, NOT_EVALUABLE, NotEvaluable, Parameter, Spec, SpecResult,
                                   get_spec_class, level_of, list_specs, meets, normalize_1d)

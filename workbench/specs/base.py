@@ -18,7 +18,7 @@ plotted (log frequency where the plot is logarithmic):
   axis in turn; the spec value is the worst (largest) of the per-axis values, each a 1-D
   normalization of that coordinate (the log of a frequency for log axes);
 - the Nichols exclusion zone: the ray from the zone centre (-180 deg, 0 dB) through the point,
-  see :func:`workbench.specs.core.nichols_margin`;
+  see :func:`workbench.specs.nichols.nichols_margin`;
 - OLOP: the normal to the (parallel) Level 1/2 and Level 2/3 boundary lines.
 
 Design margin: a design margin ``m`` (a fraction of the Level 2 width; CONDUIT's 0 % = just
@@ -54,13 +54,13 @@ from __future__ import annotations
 import math
 import weakref
 from dataclasses import dataclass, field
-from typing import Any, ClassVar, Sequence
+from typing import Any, ClassVar
 
 import numpy as np
 
 from workbench.errors import SpecError
-from workbench.specs import core
-from workbench.specs.core import NotEvaluable
+from workbench.specs.frequency_function import FrequencyFunction, NotEvaluable, check_w_range
+from workbench.specs.window import LevelBands
 
 SPEC_TYPES = ("hard", "soft", "summed", "check")
 #: Largest point count a spec parameter of kind ``count`` accepts (fit frequencies, step samples):
@@ -135,7 +135,7 @@ class SpecResult:
     level : int
         1, 2 or 3.
     plot_data : dict
-        What :meth:`Spec.plot` draws (curves, points, boundaries).
+        The measurement's curves and points (what :meth:`Spec.window` describes the window from).
     gradient : ndarray (n_gains,) or None
         ``d normalized / d gains``.
     gradient_method : str or None
@@ -252,7 +252,7 @@ class Spec:
                                      self.location)
         if kind == "range":
             try:
-                return core.check_w_range(value)
+                return check_w_range(value)
             except SpecError as exc:
                 raise SpecError(f"parameter {key!r}: {exc.message}", self.location) from None
         if kind == "count":
@@ -400,33 +400,27 @@ class Spec:
 
     # ------------------------------------------------------------------ helpers
     def path(self, analysis, kind: str, axis: str | None = None, gradient: bool = False
-             ) -> core.FrequencyFunction:
-        """A path of the analysis as a :class:`~workbench.specs.core.FrequencyFunction`."""
+             ) -> FrequencyFunction:
+        """A path of the analysis as a
+        :class:`~workbench.specs.frequency_function.FrequencyFunction`."""
         axis = self.axis if axis is None else axis
         return analysis_path(analysis, kind, axis, gradient)
 
-    def plot(self, result: SpecResult, ax=None):
-        """Draw the spec's CONDUIT-like window (its plane, Level 1/2/3 regions, the design).
+    def window(self, result: SpecResult):
+        """The spec's CONDUIT-like window for an evaluated result (its plane, the Level 1/2 and
+        2/3 boundaries, the design), as plain data for the report to draw.
+
+        Parameters
+        ----------
+        result : SpecResult
+            This spec's evaluable result (the report shows a not-evaluable one as its reason).
 
         Returns
         -------
-        matplotlib.axes.Axes
+        one of :data:`workbench.specs.window.WINDOW_KINDS`, or None
+            None: the spec has no window of its own (the report shows its normalized value).
         """
-        from workbench.specs import figures
-
-        ax = figures.new_axes(ax)
-        if "not_evaluable" in result.plot_data:
-            ax.text(0.5, 0.5, f"not evaluable at these gains:\n{result.plot_data['not_evaluable']}",
-                    ha="center", va="center", wrap=True, transform=ax.transAxes)
-            ax.set_xticks([])
-            ax.set_yticks([])
-        else:
-            self._plot(result, ax)
-        figures.title(ax, self, result)
-        return ax
-
-    def _plot(self, result: SpecResult, ax) -> None:
-        raise NotImplementedError
+        return None
 
 
 #: Per-analysis store of results several specs share (scan grids of a path, margins of a loop,
@@ -463,7 +457,7 @@ def shared_result(analysis, key, gradient: bool, compute):
     return hit
 
 
-def analysis_path(analysis, kind: str, axis: str, gradient: bool = False) -> core.FrequencyFunction:
+def analysis_path(analysis, kind: str, axis: str, gradient: bool = False) -> FrequencyFunction:
     """Wrap ``analysis.response(kind, axis, ...)`` as an exact :class:`FrequencyFunction`; with
     ``gradient`` it carries ``d value / d gains`` (None from the analysis -> no gradient). The
     scan grids of one path are shared by every spec of the analysis (:func:`analysis_memo`)."""
@@ -480,7 +474,7 @@ def analysis_path(analysis, kind: str, axis: str, gradient: bool = False) -> cor
             return r.value, np.asarray(r.gradient).reshape(len(r.value), -1)
     memo = analysis_memo(analysis)
     grids = None if memo is None else memo.setdefault(("grids", kind, axis), {})
-    return core.FrequencyFunction(evaluate=evaluate, evaluate_gradient=evaluate_gradient, exact=True,
+    return FrequencyFunction(evaluate=evaluate, evaluate_gradient=evaluate_gradient, exact=True,
                                   name=f"{kind} {axis}", grid_memo=grids,
                                   n_gains=len(analysis.gain_names))
 
@@ -517,11 +511,11 @@ class OneDimensionalSpec(Spec):
         """Return ``(x, dx/dgains or None, plot_data)``."""
         raise NotImplementedError
 
-    def _plot(self, result, ax):
-        from workbench.specs import figures
-
-        figures.one_dimensional(ax, result, self.raw_label, self.raw_unit, self.bigger_is_better,
-                                log=self.log_axis)
+    def window(self, result):
+        """The value axis with its Level bands and the design's value (:class:`LevelBands`)."""
+        pd = result.plot_data
+        return LevelBands(pd["raw"], pd["level12"], pd["level23"], self.bigger_is_better, self.raw_label,
+                          self.raw_unit, self.log_axis)
 
 
 def worst_component(components):

@@ -11,23 +11,71 @@ The crossover is the loop's lowest gain crossover ``|L| = 1`` in the range the e
 :mod:`workbench.specs.ranges` evaluates (the same crossings StbMgG1 counts, so both agree); when
 the loop is below 0 dB over all of it, the nearest crossover below, wherever it lies (three
 decades down). It is never clamped to a range edge: a loop with no crossover in reach is not
-evaluable (Level 3, with the reason).
+evaluable (Level 3, with the reason). That crossover is :func:`loop_crossover`, read from the
+margins of :mod:`workbench.specs.stability` (this family builds on that one: the crossover specs
+see the crossings StbMgG1 counts). The range is the rigid-body one of
+:data:`workbench.specs.margin_levels.MARGIN_LEVELS`.
 """
 from __future__ import annotations
 
-from workbench.specs import ranges
+from workbench.specs import ranges, stability
 from workbench.specs.base import OneDimensionalSpec, Parameter, register
-from workbench.specs.stability import margins
+from workbench.specs.frequency_function import NotEvaluable
+from workbench.specs.margin_levels import margin_parameter
 
-_RANGE = Parameter((0.1, 12.0), "rad/s", "D: rigid-body range of Fig. 6.51 (0.1-12 rad/s)",
-                   "frequency range", "range")
+_RANGE = margin_parameter("rigid", "w_range", "frequency range")
+
+
+def loop_crossover(L, margins: dict, floor_decades: float = 3.0, gradient: bool = False):
+    """The loop's crossover as the crossover specs and the key figures read it: the lowest gain
+    crossover of the evaluated range, else (the loop below 0 dB over all of it) the nearest one
+    below, searched ``floor_decades`` below the evaluated range.
+
+    Parameters
+    ----------
+    L : FrequencyFunction
+        Loop transfer.
+    margins : dict
+        :func:`~workbench.specs.stability.range_margins` of the loop (its ``range`` and crossovers).
+    floor_decades : float
+        How far below the evaluated range to look, decades.
+    gradient : bool
+        Also return ``d crossover / d gains``.
+
+    Returns
+    -------
+    (float, ndarray or None, str)
+        Crossover (rad/s), its gradient (with ``gradient``), and where it lies relative to the
+        spec's range.
+
+    Raises
+    ------
+    NotEvaluable
+        The loop has no gain crossover in reach (above 0 dB beyond the upper search, or below
+        0 dB down to the floor).
+    """
+    rng = margins["range"]
+    if rng.undecided:
+        raise NotEvaluable(f"the loop is still above -{rng.band_db:g} dB at {rng.evaluated[1]:.4g} rad/s, "
+                           f"{ranges.EDGE_SEARCH_DECADES:g} decade beyond the range: no crossover in reach")
+    wc = margins["crossover_frequencies"]
+    if wc.size:
+        return (float(wc[0]), margins["crossover_frequencies_gradient"][0] if gradient else None,
+                rng.where(float(wc[0])))
+    lo = rng.evaluated[0]
+    below = stability.stability_margins(L, (lo * 10.0 ** -floor_decades, lo), gradient=gradient)
+    wb = below["crossover_frequencies"]
+    if not wb.size:
+        raise NotEvaluable(f"the loop has no gain crossover from {lo * 10.0 ** -floor_decades:.3g} to "
+                           f"{rng.evaluated[1]:.4g} rad/s")
+    return float(wb[-1]), below["crossover_frequencies_gradient"][-1] if gradient else None, "below range"
 
 
 def _crossover(spec, analysis, gradient):
-    m = margins(spec, analysis, "broken", gradient)
+    m = stability.margins(spec, analysis, "broken", gradient)
     plot = {"w": m["plot"]["w"], "curve": m["plot"]["value"]}
     L = spec.path(analysis, "broken", gradient=gradient)
-    wc, dwc, where = ranges.loop_crossover(L, m, gradient=gradient)
+    wc, dwc, where = loop_crossover(L, m, gradient=gradient)
     plot["crossover_where"] = where
     return wc, dwc, plot
 

@@ -13,7 +13,8 @@ band (1 if none). Boundaries not stated in the dissertation: Level 1/2 0.35 and 
 short-period 0.35/0.25/0.15 of MIL-STD-1797A [V]).
 
 Derivatives: eigenvalue sensitivities from left/right eigenvectors,
-``dlambda = w^H dA v / (w^H v)``, applied at the active eigenvalue (Danskin rule).
+``dlambda = w^H dA v / (w^H v)``, applied at the active eigenvalue (Danskin rule). The maths:
+:func:`eigenvalue_derivatives`, :func:`damping_ratio`, :func:`damping_ratio_gradient`.
 """
 from __future__ import annotations
 
@@ -21,9 +22,54 @@ import weakref
 
 import numpy as np
 
-from workbench.specs import core, figures
-from workbench.specs.base import OneDimensionalSpec, Parameter, register
 from workbench.errors import SpecError
+from workbench.specs.base import OneDimensionalSpec, Parameter, register
+from workbench.specs.window import SPlaneRegions
+
+
+# ---------------------------------------------------------------------------- the maths
+def eigenvalue_derivatives(A, dA=None):
+    """Eigenvalues of ``A`` and their derivatives with respect to parameters.
+
+    ``d lambda_i / d g_k = (w_i^H dA_k v_i) / (w_i^H v_i)`` with right/left eigenvectors
+    ``v_i``, ``w_i`` (simple eigenvalues).
+
+    Parameters
+    ----------
+    A : ndarray (n, n)
+    dA : ndarray (n_gains, n, n), optional
+
+    Returns
+    -------
+    lam : ndarray complex (n,)
+    dlam : ndarray complex (n, n_gains) or None
+    """
+    from workbench.control.analysis import eigenvalue_gradients
+
+    A = np.asarray(A, dtype=float)
+    if dA is None:
+        return np.linalg.eigvals(A), None
+    lam, dlam = eigenvalue_gradients(A, np.asarray(dA, dtype=float))
+    return lam, dlam.T
+
+
+def damping_ratio(lam):
+    """Damping ratio ``-Re(lambda)/|lambda|`` (1 for lambda = 0 by convention)."""
+    lam = np.asarray(lam, dtype=complex)
+    mag = np.abs(lam)
+    return np.where(mag > 0, -lam.real / np.where(mag > 0, mag, 1.0), 1.0)
+
+
+def damping_ratio_gradient(lam, dlam):
+    """Derivative of the damping ratio of each eigenvalue, from ``dlam`` (n, n_gains)."""
+    lam = np.asarray(lam, dtype=complex)[:, None]
+    mag = np.abs(lam)
+    safe = np.where(mag > 0, mag, 1.0)          # lambda = 0: damping fixed at 1 by convention
+    dmag = (np.conj(lam) * dlam).real / safe
+    return np.where(mag > 0, -(dlam.real * mag - lam.real * dmag) / safe ** 2, 0.0)
+
+
+# ---------------------------------------------------------------------------- the specs
 
 
 #: Eigen-decompositions per analysis object (several eigenvalue specs read the same closed loop).
@@ -39,7 +85,7 @@ def _closed_loop(analysis, gradient):
     if hit is not None and (hit[0] == key or (not gradient and hit[0] == (key[0], True))):
         return hit[1] if gradient or hit[0] == key else (hit[1][0], None)
     A, dA = analysis.closed_loop_matrix(gradient=gradient)
-    out = core.eigenvalue_derivatives(A, dA if gradient else None)
+    out = eigenvalue_derivatives(A, dA if gradient else None)
     try:
         _CACHE[analysis] = (key, out)
     except TypeError:
@@ -77,18 +123,15 @@ class EigLcG1(OneDimensionalSpec):
             n = -1e3
         return raw, n, plot, grad
 
-    def _plot(self, result, ax):
+    def window(self, result):
+        """The s-plane with the Level bands of the largest real part
+        (:class:`~workbench.specs.window.SPlaneRegions`)."""
         p = self.params
-
-        def boundary(ax):
-            ax.axvspan(-1e3, p["level12"], color=figures.LEVEL_COLORS[1], lw=0)
-            ax.axvspan(p["level12"], p["level23"], color=figures.LEVEL_COLORS[2], lw=0)
-            ax.axvspan(p["level23"], 1e3, color=figures.LEVEL_COLORS[3], lw=0)
         lam = result.plot_data["eigenvalues"]
-        figures.s_plane(ax, lam, boundary, result.plot_data.get("active"))
         r = max(1.0, float(np.max(np.abs(lam))) if len(lam) else 1.0)
-        ax.set_xlim(-1.1 * r, max(0.2 * r, 1.1 * float(np.max(lam.real)) if len(lam) else 0.2 * r))
-        ax.set_ylim(-1.1 * r, 1.1 * r)
+        return SPlaneRegions(lam, result.plot_data.get("active"),
+                             xlim=(-1.1 * r, max(0.2 * r, 1.1 * float(np.max(lam.real)) if len(lam) else 0.2 * r)),
+                             ylim=(-1.1 * r, 1.1 * r), real_part_levels=(p["level12"], p["level23"]))
 
 
 @register
@@ -128,33 +171,21 @@ class EigDpG1(OneDimensionalSpec):
         plot = {"eigenvalues": lam}
         if inband.size == 0:
             return 1.0, (np.zeros(len(analysis.gains)) if gradient else None), plot
-        zeta = core.damping_ratio(lam[inband])
+        zeta = damping_ratio(lam[inband])
         k = int(np.argmin(zeta))
         i = inband[k]
         plot["active"] = lam[i]
         dz = None
         if gradient:
-            dz = core.damping_ratio_gradient(lam[[i]], dlam[[i]])[0]
+            dz = damping_ratio_gradient(lam[[i]], dlam[[i]])[0]
         return float(zeta[k]), dz, plot
 
-    def _plot(self, result, ax):
+    def window(self, result):
+        """The s-plane with the damping wedges of the Level boundaries and the band's circles
+        (:class:`~workbench.specs.window.SPlaneRegions`)."""
         p = self.params
         lo, hi = p["band"]
-        lam = result.plot_data["eigenvalues"]
         r = max(hi, 1.0) * 1.2
-
-        def boundary(ax):
-            ax.set_facecolor(figures.LEVEL_COLORS[1])
-            for z, lvl in ((p["level12"], 2), (p["level23"], 3)):
-                th = np.arccos(np.clip(z, -1, 1))
-                ax.fill([0, -r * np.cos(th), -r * np.cos(th) if z < 1 else 0, 0],
-                        [0, r * np.sin(th), r, r], color=figures.LEVEL_COLORS[lvl], lw=0)
-                ax.fill([0, -r * np.cos(th), -r * np.cos(th), 0], [0, -r * np.sin(th), -r, -r],
-                        color=figures.LEVEL_COLORS[lvl], lw=0)
-            ax.axvspan(0, r, color=figures.LEVEL_COLORS[3], lw=0)
-            t = np.linspace(0, 2 * np.pi, 200)
-            for rad in (lo, hi):
-                ax.plot(rad * np.cos(t), rad * np.sin(t), "k--", lw=0.6)
-        figures.s_plane(ax, lam, boundary, result.plot_data.get("active"))
-        ax.set_xlim(-r, 0.3 * r)
-        ax.set_ylim(-r, r)
+        return SPlaneRegions(result.plot_data["eigenvalues"], result.plot_data.get("active"),
+                             xlim=(-r, 0.3 * r), ylim=(-r, r), damping_levels=(p["level12"], p["level23"]),
+                             band=(lo, hi), radius=r)

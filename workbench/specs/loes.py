@@ -1,7 +1,8 @@
 """First-order LOES specs: FreHeH1 (ADS-33E heave response) and RisLoG1 (TRC rise time).
 
 Both fit ``K e^(-tau s)/(T s + 1)`` to the command response (``command`` path) over 0.1–10 rad/s
-(:func:`workbench.specs.core.first_order_loes`).
+(:func:`first_order_loes`, which minimises the model-following cost of
+:mod:`workbench.specs.model_following`: this family's fit builds on that family's cost).
 
 FreHeH1 can instead fit the *time response* as ADS-33E prescribes (parameter ``fit: time``): the
 vertical-rate response to a unit step of collective "should have a qualitative first-order
@@ -26,14 +27,137 @@ step). Boundaries not found: assumed 5 s (Level 1/2) and 10 s (Level 2/3).
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy import optimize
 
 from workbench.errors import SpecError
-from workbench.specs import core, figures
 from workbench.specs.base import (NotEvaluable, OneDimensionalSpec, Parameter, Spec, component, register,
                                   worst_component)
+from workbench.specs.frequency_function import DB_PER_NEPER, DEG, check_w_range, frequency_function, wrap_pi
+from workbench.specs.model_following import PHASE_WEIGHT
+from workbench.specs.window import BoxRegions
 
+
+# ---------------------------------------------------------------------------- frequency-domain fit
+def _loes_residuals(p, w, logmag, phase):
+    """Residuals (dB, sqrt(weight) deg) of ``K e^(-tau s)/(T s + 1)`` with p = (ln K, T, tau),
+    their Jacobian (2n x 3) and second derivatives wrt T (the only nonlinear parameter)."""
+    lnk, T, tau = p
+    wT = w * T
+    rg = DB_PER_NEPER * (logmag - lnk + 0.5 * np.log1p(wT ** 2))
+    sw = math.sqrt(PHASE_WEIGHT)
+    rp = sw * DEG * (phase + w * tau + np.arctan(wT))
+    r = np.concatenate([rg, rp])
+    J = np.zeros((2 * len(w), 3))
+    J[:len(w), 0] = -DB_PER_NEPER
+    J[:len(w), 1] = DB_PER_NEPER * w * wT / (1 + wT ** 2)
+    J[len(w):, 1] = sw * DEG * w / (1 + wT ** 2)
+    J[len(w):, 2] = sw * DEG * w
+    d2 = np.concatenate([DB_PER_NEPER * w ** 2 * (1 - wT ** 2) / (1 + wT ** 2) ** 2,
+                         sw * DEG * (-2 * w ** 3 * T) / (1 + wT ** 2) ** 2])
+    return r, J, d2
+
+
+def first_order_loes(H, w_range=(0.1, 10.0), n_points: int = 40, gradient: bool = False) -> dict:
+    """Fit the low-order equivalent system ``K e^(-tau s)/(T s + 1)`` to ``H`` over a range.
+
+    Minimises the model-following cost of
+    :func:`~workbench.specs.model_following.model_following_cost` (gain error in dB, phase error in
+    deg weighted by :data:`~workbench.specs.model_following.PHASE_WEIGHT`) at ``n`` log-spaced
+    frequencies (phase unwrapped from the low end). The ADS-33E heave fit ``hdot/dcol`` gives ``T_hdot`` and ``tau_hdot`` this way.
+    The gradient follows from the optimality condition ``grad_p J(p*, g) = 0`` by the implicit
+    function theorem, with the full Hessian (Gauss-Newton term plus residual curvature in T).
+
+    Parameters
+    ----------
+    H : any accepted SISO source
+        Response to fit (e.g. hdot/dcol, ft/s per in).
+    w_range : (float, float)
+        Fit range, rad/s.
+    n_points : int
+        Fit frequencies.
+    gradient : bool
+        Add ``gain_gradient``, ``time_constant_gradient``, ``delay_gradient``, ``cost_gradient``.
+
+    Returns
+    -------
+    dict
+        ``gain`` (units of H), ``time_constant`` (s), ``delay`` (s), ``cost`` (the mismatch J of the
+        fit), ``rise_time`` (``delay + time_constant``, s: the 63 % rise of the step response).
+    """
+    lo, hi = check_w_range(w_range)
+    f = frequency_function(H)
+    w = np.geomspace(lo, hi, int(n_points))
+    if gradient:
+        v, g = f.value_and_gradient(w)
+    else:
+        v = f.value(w)
+    if np.any(v == 0):
+        raise SpecError("response is zero at a fit frequency; cannot fit a LOES", f.name)
+    logmag = np.log(np.abs(v))
+    phase = np.unwrap(np.angle(v))
+    # shift the unwrapped phase so the low end lies in (-pi, pi]
+    phase = phase - 2 * np.pi * np.round((phase[0] - wrap_pi(phase[0])) / (2 * np.pi))
+    k0 = float(np.exp(logmag[0]))
+    best = None
+    for T0 in (0.1, 1.0, 5.0):
+        res = optimize.least_squares(lambda p: _loes_residuals(p, w, logmag, phase)[0],
+                                     x0=[math.log(k0), T0, 0.0],
+                                     jac=lambda p: _loes_residuals(p, w, logmag, phase)[1],
+                                     bounds=([-np.inf, 0.0, 0.0], [np.inf, np.inf, np.inf]),
+                                     xtol=1e-10, ftol=1e-12, gtol=1e-10, max_nfev=300)
+        if best is None or res.cost < best.cost:
+            best = res
+    p = best.x.copy()
+    # polish with full Newton steps (exact Hessian) so the optimum is at machine precision: the
+    # derivative by the implicit function theorem is only as good as the optimality condition
+    for _ in range(8):
+        r, J, d2 = _loes_residuals(p, w, logmag, phase)
+        free = np.concatenate([[True], p[1:] > 1e-10])
+        idx = np.nonzero(free)[0]
+        Hpp = J.T @ J
+        Hpp[1, 1] += r @ d2
+        try:
+            step = np.linalg.solve(Hpp[np.ix_(idx, idx)], (J.T @ r)[idx])
+        except np.linalg.LinAlgError:
+            break
+        trial = p.copy()
+        trial[idx] -= step
+        trial[1:] = np.maximum(trial[1:], 0.0)
+        if _loes_residuals(trial, w, logmag, phase)[0] @ _loes_residuals(trial, w, logmag, phase)[0] > r @ r * (1 + 1e-14):
+            break
+        p = trial
+        if np.max(np.abs(step)) < 1e-15:
+            break
+    r, J, d2 = _loes_residuals(p, w, logmag, phase)
+    n = len(w)
+    cost = float(20.0 / n * r @ r)
+    out = {"gain": float(math.exp(p[0])), "time_constant": float(p[1]), "delay": float(p[2]),
+           "rise_time": float(p[1] + p[2]), "cost": cost, "w": w,
+           "plot": {"w": w, "value": v}}
+    if gradient:
+        # residual derivatives wrt gains: the data enter additively (ln|H| and arg H)
+        dlog = g / v[:, None]
+        Rg = np.vstack([DB_PER_NEPER * dlog.real, math.sqrt(PHASE_WEIGHT) * DEG * dlog.imag])
+        active = (p[1:] > 1e-10)  # T and tau at the bound 0 stay there (active constraint)
+        free = np.concatenate([[True], active])
+        Hpp = J.T @ J
+        Hpp[1, 1] += r @ d2
+        Hpg = J.T @ Rg
+        dp = np.zeros((3, Rg.shape[1]))
+        idx = np.nonzero(free)[0]
+        dp[idx] = -np.linalg.solve(Hpp[np.ix_(idx, idx)], Hpg[idx])
+        out["gain_gradient"] = math.exp(p[0]) * dp[0]
+        out["time_constant_gradient"] = dp[1]
+        out["delay_gradient"] = dp[2]
+        out["rise_time_gradient"] = dp[1] + dp[2]
+        out["cost_gradient"] = 20.0 / n * 2 * (r @ (Rg + J @ dp))
+    return out
+
+
+# ---------------------------------------------------------------------------- the specs
 _RANGE = Parameter((0.1, 10.0), "rad/s", "assumed: ADS-33E LOES fit range", "fit range", "range")
 
 
@@ -75,7 +199,7 @@ class FreHeH1(Spec):
             fit = first_order_step_fit(t, y, dy)
         else:
             H = self.path(analysis, "command", gradient=gradient)
-            fit = core.first_order_loes(H, p["w_range"], int(p["n_points"]), gradient=gradient)
+            fit = first_order_loes(H, p["w_range"], int(p["n_points"]), gradient=gradient)
         n, dn = worst_component([
             component(fit["time_constant"], fit.get("time_constant_gradient"),
                       p["time_constant_level12"], p["time_constant_level23"]),
@@ -84,13 +208,14 @@ class FreHeH1(Spec):
                "fit_cost": fit["cost"]}
         return raw, n, {"raw": raw}, dn
 
-    def _plot(self, result, ax):
+    def window(self, result):
+        """T_hdot x tau_hdot with the Level boxes (:class:`~workbench.specs.window.BoxRegions`)."""
         p = self.params
-        figures.boxes(ax, (0, p["time_constant_level12"], 0, p["delay_level12"]),
-                      (0, p["time_constant_level23"], 0, p["delay_level23"]),
-                      (result.raw["time_constant"], result.raw["delay"]), "T_hdot [s]", "tau_hdot [s]",
-                      xlim=(0, max(1.5 * p["time_constant_level23"], 1.2 * result.raw["time_constant"])),
-                      ylim=(0, max(1.5 * p["delay_level23"], 1.2 * result.raw["delay"])))
+        return BoxRegions((0, p["time_constant_level12"], 0, p["delay_level12"]),
+                          (0, p["time_constant_level23"], 0, p["delay_level23"]),
+                          (result.raw["time_constant"], result.raw["delay"]), "T_hdot [s]", "tau_hdot [s]",
+                          xlim=(0, max(1.5 * p["time_constant_level23"], 1.2 * result.raw["time_constant"])),
+                          ylim=(0, max(1.5 * p["delay_level23"], 1.2 * result.raw["delay"])))
 
 
 @register
@@ -112,7 +237,7 @@ class RisLoG1(OneDimensionalSpec):
     def value(self, analysis, gradient):
         p = self.params
         H = self.path(analysis, "command", gradient=gradient)
-        fit = core.first_order_loes(H, p["w_range"], int(p["n_points"]), gradient=gradient)
+        fit = first_order_loes(H, p["w_range"], int(p["n_points"]), gradient=gradient)
         return fit["rise_time"], fit.get("rise_time_gradient"), {"fit": {k: fit[k] for k in ("gain", "time_constant", "delay")}}
 
 

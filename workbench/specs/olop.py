@@ -11,7 +11,7 @@ defaults, worse above. The actuator rate limit and stick amplitude are assumed t
 per aircraft). Normalized: the point's gain above the Level 1/2 line divided by the gap between
 the lines at its phase (for parallel lines this is the signed normal distance over the normal
 separation). No onset in the range (the rate limit is never reached) counts as
-``ABSENT_COMPONENT``.
+``ABSENT_COMPONENT``. The maths: :func:`rate_limit_onset`.
 """
 from __future__ import annotations
 
@@ -20,8 +20,54 @@ import math
 import numpy as np
 
 from workbench.errors import SpecError
-from workbench.specs import core, figures
 from workbench.specs.base import ABSENT_COMPONENT, Parameter, Spec, register
+from workbench.specs.frequency_function import (DB_PER_NEPER, DEG, POINTS_PER_DECADE, frequency_function,
+                                                implicit_derivative, local_response, solve_brackets)
+from workbench.specs.window import LineRegions
+
+
+# ---------------------------------------------------------------------------- the maths
+def rate_limit_onset(F, rate_limit: float, amplitude: float, w_range=(0.1, 100.0),
+                     gradient: bool = False, points_per_decade: int = POINTS_PER_DECADE) -> dict:
+    """Lowest frequency at which a sinusoidal input of ``amplitude`` drives the actuator through
+    ``F`` (input -> actuator position) at its rate limit: ``w A |F(jw)| = R`` (Duda's onset
+    frequency for OLOP).
+
+    Returns
+    -------
+    dict
+        ``onset_frequency`` (rad/s, nan if the rate limit is never reached in the range).
+    """
+    if rate_limit <= 0 or amplitude <= 0:
+        raise SpecError(f"rate limit and amplitude must be positive, got {rate_limit!r}, {amplitude!r}")
+    f = frequency_function(F)
+    w, v = f.grid(w_range, points_per_decade)
+    c = math.log(rate_limit / amplitude)
+    # the root function depends on w explicitly (the ln w term): evaluate through the frequency
+    h_grid = np.log(np.maximum(np.abs(v), 1e-300)) + np.log(w) - c
+    idx = np.nonzero((h_grid[:-1] < 0) & (h_grid[1:] >= 0))[0]
+    out = {"onset_frequency": math.nan, "plot": {"w": w, "value": v}}
+    if h_grid[0] >= 0:
+        idx = np.array([-1])
+    if idx.size:
+        i = idx[0]
+        if i < 0:
+            wo = float(w[0])
+        else:
+            fn = lambda t: np.log(np.maximum(np.abs(f.value(np.exp(t))), 1e-300)) + t - c
+            wo = math.exp(solve_brackets(fn, [math.log(w[i])], [math.log(w[i + 1])], [h_grid[i]],
+                                         [h_grid[i + 1]])[0]) if f.exact \
+                else float(math.exp(math.log(w[i]) + (math.log(w[i + 1]) - math.log(w[i])) * h_grid[i] / (h_grid[i] - h_grid[i + 1])))
+        out["onset_frequency"] = wo
+        if gradient:
+            vk, gk, dk = local_response(f, wo, True)
+            out["onset_frequency_gradient"] = (np.zeros(gk.shape) if i < 0 else
+                                               implicit_derivative((gk / vk).real, (dk / vk).real + 1.0 / wo))
+    elif gradient:
+        out["onset_frequency_gradient"] = np.zeros(f.gain_count())
+    return out
+
+
 
 
 def _interp_slope(x, line):
@@ -33,6 +79,7 @@ def _interp_slope(x, line):
     return y, slope
 
 
+# ---------------------------------------------------------------------------- the spec
 @register
 class OlpOpG1(Spec):
     """Open-loop onset point (Cat. II PIO with actuator rate limits)."""
@@ -68,7 +115,7 @@ class OlpOpG1(Spec):
     def _evaluate(self, analysis, gradient):
         p = self.params
         F = self.path(analysis, "actuator_command", gradient=gradient)
-        on = core.rate_limit_onset(F, p["rate_limit"], p["stick_amplitude"], p["w_range"], gradient=gradient)
+        on = rate_limit_onset(F, p["rate_limit"], p["stick_amplitude"], p["w_range"], gradient=gradient)
         wo = on["onset_frequency"]
         ng = len(analysis.gains)
         if not math.isfinite(wo):
@@ -87,7 +134,7 @@ class OlpOpG1(Spec):
             return raw, ABSENT_COMPONENT, {"raw": raw}, (np.zeros(ng) if gradient else None)
         phase = float(np.angle(v, deg=True))
         phase = phase - 360.0 if phase > 0 else phase
-        gain = core.DB_PER_NEPER * math.log(abs(v))
+        gain = DB_PER_NEPER * math.log(abs(v))
         y12, s12 = _interp_slope(phase, p["level12_line"])
         y23, s23 = _interp_slope(phase, p["level23_line"])
         gap = y23 - y12
@@ -96,13 +143,15 @@ class OlpOpG1(Spec):
         if gradient:
             dv = L.dvalue_dw([wo])[0]
             dvg = g + dv * on["onset_frequency_gradient"]        # total derivative along w_on(g)
-            dphase = core.DEG * (dvg / v).imag
-            dgain = core.DB_PER_NEPER * (dvg / v).real
+            dphase = DEG * (dvg / v).imag
+            dgain = DB_PER_NEPER * (dvg / v).real
             dn = (dgain - s12 * dphase) / gap - (gain - y12) * (s23 - s12) * dphase / gap ** 2
         raw = {"onset_frequency": wo, "phase_deg": phase, "gain_db": gain}
         return raw, n, {"raw": raw}, dn
 
-    def _plot(self, result, ax):
+    def window(self, result):
+        """The OLOP plane with the two boundary lines and the onset point
+        (:class:`~workbench.specs.window.LineRegions`)."""
         p = self.params
-        figures.lines_2d(ax, p["level12_line"], p["level23_line"],
-                         (result.raw["phase_deg"], result.raw["gain_db"]), "OLOP phase [deg]", "OLOP gain [dB]")
+        return LineRegions(p["level12_line"], p["level23_line"], (result.raw["phase_deg"], result.raw["gain_db"]),
+                           "OLOP phase [deg]", "OLOP gain [dB]")

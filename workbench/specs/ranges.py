@@ -35,16 +35,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from workbench.specs import core
+from workbench.specs.frequency_function import DB_PER_NEPER, check_w_range, frequency_function
+from workbench.specs.margin_levels import margin_level
 
 #: How far beyond an edge the loop is searched, decades.
 EDGE_SEARCH_DECADES = 1.0
 #: Scan density of the edge search, points per decade (the crossings themselves are then found
-#: and refined on the evaluated range by :func:`workbench.specs.core.stability_margins`).
+#: and refined on the evaluated range by :func:`workbench.specs.stability.stability_margins`).
 EDGE_POINTS_PER_DECADE = 200
 #: Band used where a spec has no gain-margin boundary of its own (CrsMnG2, CrsLnG1): the
-#: rigid-body Level 1/2 gain margin, 6 dB, so the crossover specs see the range StbMgG1 sees.
-DEFAULT_EDGE_BAND_DB = 6.0
+#: rigid-body Level 1/2 gain margin (6 dB, :mod:`workbench.specs.margin_levels`), so the crossover
+#: specs see the range StbMgG1 sees.
+DEFAULT_EDGE_BAND_DB = margin_level("rigid", "gm_level12")
 
 
 @dataclass(frozen=True)
@@ -80,7 +82,7 @@ def evaluated_range(L, w_range, band_db: float = DEFAULT_EDGE_BAND_DB) -> Evalua
 
     Parameters
     ----------
-    L : FrequencyFunction or anything :func:`workbench.specs.core.frequency_function` accepts
+    L : FrequencyFunction or any source :func:`~workbench.specs.frequency_function.frequency_function` accepts
         Loop transfer (negative feedback).
     w_range : (float, float)
         The spec's range, rad/s.
@@ -91,10 +93,10 @@ def evaluated_range(L, w_range, band_db: float = DEFAULT_EDGE_BAND_DB) -> Evalua
     -------
     EvaluatedRange
     """
-    f = core.frequency_function(L)
-    lo, hi = core.check_w_range(w_range)
+    f = frequency_function(L)
+    lo, hi = check_w_range(w_range)
     band = float(band_db)
-    gain_db = lambda w: core.DB_PER_NEPER * np.log(np.maximum(np.abs(f.value(np.asarray(w, dtype=float))), 1e-300))
+    gain_db = lambda w: DB_PER_NEPER * np.log(np.maximum(np.abs(f.value(np.asarray(w, dtype=float))), 1e-300))
     edges = gain_db([lo, hi])
     new_lo, new_hi, undecided = lo, hi, False
     n = int(math.ceil(EDGE_SEARCH_DECADES * EDGE_POINTS_PER_DECADE)) + 1
@@ -108,96 +110,3 @@ def evaluated_range(L, w_range, band_db: float = DEFAULT_EDGE_BAND_DB) -> Evalua
         clear = np.nonzero(np.abs(gain_db(w)) >= band)[0]
         new_lo = float(w[clear[0]]) if clear.size else float(w[-1])
     return EvaluatedRange((lo, hi), (new_lo, new_hi), band, undecided)
-
-
-def range_margins(L, w_range, band_db: float = DEFAULT_EDGE_BAND_DB, gradient: bool = False) -> dict:
-    """:func:`workbench.specs.core.stability_margins` over the range the edge rule evaluates.
-
-    Parameters
-    ----------
-    L : FrequencyFunction or anything :func:`workbench.specs.core.frequency_function` accepts
-        Loop transfer (negative feedback).
-    w_range : (float, float)
-        The spec's range, rad/s.
-    band_db : float
-        The rule's gain band, dB.
-    gradient : bool
-        Add the ``*_gradient`` keys of :func:`~workbench.specs.core.stability_margins`.
-
-    Returns
-    -------
-    dict
-        The margins dict, plus ``range`` (the :class:`EvaluatedRange`), and
-        ``phase_margin_where`` / ``gain_margin_upper_where`` / ``gain_margin_lower_where``
-        (``"in range"``, ``"above range"``, ``"below range"`` or None where there is no such
-        crossing).
-    """
-    f = core.frequency_function(L)
-    rng = evaluated_range(f, w_range, band_db)
-    out = core.stability_margins(f, rng.evaluated, gradient=gradient)
-    out["range"] = rng
-    for key in ("phase_margin", "gain_margin_upper", "gain_margin_lower", "gain_margin"):
-        w = out[f"{key}_frequency"]
-        out[f"{key}_where"] = rng.where(w) if math.isfinite(w) else None
-    return out
-
-
-def loop_crossover(L, margins: dict, floor_decades: float = 3.0, gradient: bool = False):
-    """The loop's crossover as the crossover specs and the key figures read it: the lowest gain
-    crossover of the evaluated range, else (the loop below 0 dB over all of it) the nearest one
-    below, searched ``floor_decades`` below the evaluated range.
-
-    Parameters
-    ----------
-    L : FrequencyFunction
-        Loop transfer.
-    margins : dict
-        :func:`range_margins` of the loop (its ``range`` and crossovers).
-    floor_decades : float
-        How far below the evaluated range to look, decades.
-    gradient : bool
-        Also return ``d crossover / d gains``.
-
-    Returns
-    -------
-    (float, ndarray or None, str)
-        Crossover (rad/s), its gradient (with ``gradient``), and where it lies relative to the
-        spec's range.
-
-    Raises
-    ------
-    NotEvaluable
-        The loop has no gain crossover in reach (above 0 dB beyond the upper search, or below
-        0 dB down to the floor).
-    """
-    rng = margins["range"]
-    if rng.undecided:
-        raise core.NotEvaluable(f"the loop is still above -{rng.band_db:g} dB at {rng.evaluated[1]:.4g} rad/s, "
-                                f"{EDGE_SEARCH_DECADES:g} decade beyond the range: no crossover in reach")
-    wc = margins["crossover_frequencies"]
-    if wc.size:
-        return (float(wc[0]), margins["crossover_frequencies_gradient"][0] if gradient else None,
-                rng.where(float(wc[0])))
-    lo = rng.evaluated[0]
-    below = core.stability_margins(L, (lo * 10.0 ** -floor_decades, lo), gradient=gradient)
-    wb = below["crossover_frequencies"]
-    if not wb.size:
-        raise core.NotEvaluable(f"the loop has no gain crossover from {lo * 10.0 ** -floor_decades:.3g} to "
-                                f"{rng.evaluated[1]:.4g} rad/s")
-    return float(wb[-1]), below["crossover_frequencies_gradient"][-1] if gradient else None, "below range"
-
-
-def margin_text(margins: dict) -> str:
-    """One line of a loop's margins in the workbench's one convention: the phase margin at the
-    governing crossover, and the signed upper and lower gain margins, each with its frequency
-    and where it lies (``"PM 52.1° @ 2.03 rad/s; GM +12.4 dB @ 9.1 rad/s, -32.3 dB @ 0.593 rad/s
-    (in range)"``)."""
-    parts = []
-    for key, label, unit, fmt in (("phase_margin", "PM", "°", "{:.3g}"), ("gain_margin_upper", "GM", " dB", "{:+.3g}"),
-                                  ("gain_margin_lower", "GM", " dB", "{:+.3g}")):
-        value = margins[f"{key}_deg" if key == "phase_margin" else f"{key}_db"]
-        if math.isfinite(value):
-            where = margins.get(f"{key}_where")
-            note = "" if where in (None, "in range") else f" ({where})"
-            parts.append(f"{label} {fmt.format(value)}{unit} @ {margins[f'{key}_frequency']:.3g} rad/s{note}")
-    return "; ".join(parts) if parts else "no crossing"

@@ -1,4 +1,5 @@
-"""Spec cores against closed-form results (margins, DRB, ADS-33E bandwidth, Nichols zone, RMS)."""
+"""The spec families' maths against closed-form results (margins, DRB, ADS-33E bandwidth, Nichols zone,
+RMS, model following, LOES, eigenvalue derivatives, rate-limit onset)."""
 import math
 
 import control
@@ -8,7 +9,15 @@ import scipy.linalg as sla
 from scipy import optimize
 
 from workbench.lti import LinearModel
-from workbench.specs import core
+from workbench.specs.bandwidth import attitude_bandwidth
+from workbench.specs.disturbance import disturbance_rejection
+from workbench.specs.eigenvalues import eigenvalue_derivatives
+from workbench.specs.loes import first_order_loes
+from workbench.specs.model_following import model_following_cost
+from workbench.specs.nichols import nichols_margin
+from workbench.specs.olop import rate_limit_onset
+from workbench.specs.rms import rms
+from workbench.specs.stability import stability_margins
 
 
 def tf_model(num, den):
@@ -22,7 +31,7 @@ def crossover_k_over_s_ts1(K, T):
 
 @pytest.mark.parametrize("K,T", [(2.0, 0.1), (5.0, 0.5), (0.8, 2.0)])
 def test_margins_of_integrator_with_lag(K, T):
-    out = core.stability_margins(tf_model([K], [T, 1.0, 0.0]), w_range=(1e-3, 1e3))
+    out = stability_margins(tf_model([K], [T, 1.0, 0.0]), w_range=(1e-3, 1e3))
     wc = crossover_k_over_s_ts1(K, T)
     assert out["crossover_frequencies"] == pytest.approx([wc], rel=1e-10)
     assert out["phase_margins_deg"] == pytest.approx([90.0 - math.degrees(math.atan(wc * T))], rel=1e-9)
@@ -35,7 +44,7 @@ def test_margins_of_integrator_with_lag(K, T):
 @pytest.mark.parametrize("K,T,tau", [(2.0, 0.1, 0.1), (1.5, 0.5, 0.05)])
 def test_margins_with_pure_delay(K, T, tau):
     L = lambda w: K * np.exp(-1j * w * tau) / (1j * w * (1j * w * T + 1.0))
-    out = core.stability_margins(L, w_range=(1e-2, 200.0))
+    out = stability_margins(L, w_range=(1e-2, 200.0))
     wc = crossover_k_over_s_ts1(K, T)
     assert out["crossover_frequencies"] == pytest.approx([wc], rel=1e-10)
     pm = 90.0 - math.degrees(math.atan(wc * T) + wc * tau)
@@ -58,21 +67,21 @@ def test_sampled_response_margins_close_to_exact():
     K, T = 2.0, 0.1
     w = np.geomspace(0.01, 100, 2000)
     L = K / (1j * w * (1j * w * T + 1))
-    out = core.stability_margins((w, L), w_range=(0.01, 100))
+    out = stability_margins((w, L), w_range=(0.01, 100))
     assert out["crossover_frequencies"] == pytest.approx([crossover_k_over_s_ts1(K, T)], rel=1e-4)
 
 
 def test_drb_of_first_order_loop():
     K = 2.0
     S = tf_model([1.0, 0.0], [1.0, K])            # L = K/s, S = s/(s+K)
-    out = core.disturbance_rejection(S, w_range=(0.01, 100.0))
+    out = disturbance_rejection(S, w_range=(0.01, 100.0))
     assert out["drb"] == pytest.approx(K, rel=1e-10)
     # |S| rises monotonically: the peak is at the top of the range
     assert out["drp_db"] == pytest.approx(20 * math.log10(100.0 / math.hypot(100.0, K)), abs=1e-9)
     # second-order loop K/(s(Ts+1)): |S|^2 = w^2(1+w^2T^2)/((K - w^2 T)^2 + w^2) = 1/2, and the peak
     K, T = 4.0, 0.25
     S2 = tf_model([T, 1.0, 0.0], [T, 1.0, K])
-    out = core.disturbance_rejection(S2, w_range=(0.01, 100.0))
+    out = disturbance_rejection(S2, w_range=(0.01, 100.0))
     s2 = lambda w: (w ** 2 * (1 + w ** 2 * T ** 2)) / ((K - w ** 2 * T) ** 2 + w ** 2)
     drb = optimize.brentq(lambda w: s2(w) - 0.5, 0.01, 100)
     assert out["drb"] == pytest.approx(drb, rel=1e-10)
@@ -84,7 +93,7 @@ def test_drb_of_first_order_loop():
 @pytest.mark.parametrize("tau", [0.05, 0.1, 0.2])
 def test_bandwidth_of_integrator_with_delay(tau):
     H = lambda w: np.exp(-1j * w * tau) / (1j * w)
-    out = core.attitude_bandwidth(H, w_range=(0.01, 200.0))
+    out = attitude_bandwidth(H, w_range=(0.01, 200.0))
     assert out["bandwidth_phase"] == pytest.approx(math.pi / (4 * tau), rel=1e-10)
     assert out["w180"] == pytest.approx(math.pi / (2 * tau), rel=1e-10)
     assert out["phase_delay"] == pytest.approx(tau / 2, rel=1e-9)
@@ -96,7 +105,7 @@ def test_bandwidth_of_integrator_with_delay(tau):
 def test_bandwidth_of_delayed_first_order_rate(T, tau):
     """e^(-tau s)/(s(Ts+1)): phase = -pi/2 - atan(wT) - w tau."""
     H = lambda w: np.exp(-1j * w * tau) / (1j * w * (1j * w * T + 1))
-    out = core.attitude_bandwidth(H, w_range=(0.01, 500.0))
+    out = attitude_bandwidth(H, w_range=(0.01, 500.0))
     w135 = optimize.brentq(lambda w: math.atan(w * T) + w * tau - math.pi / 4, 1e-6, 1e3, xtol=1e-15)
     w180 = optimize.brentq(lambda w: math.atan(w * T) + w * tau - math.pi / 2, 1e-6, 1e3, xtol=1e-15)
     mag = lambda w: 1.0 / (w * math.hypot(1.0, w * T))
@@ -122,17 +131,17 @@ def nichols_line(phase0, gain0, dphase, dgain):
 def test_nichols_zone_penetration_on_constructed_curves(shape):
     rng = (math.exp(-3), math.exp(3))
     # horizontal line at +3 dB through -180 deg: gauge 3/6 for either shape
-    out = core.nichols_margin(nichols_line(-180.0, 3.0, 30.0, 0.0), 6.0, 45.0, rng, shape=shape)
+    out = nichols_margin(nichols_line(-180.0, 3.0, 30.0, 0.0), 6.0, 45.0, rng, shape=shape)
     assert out["gauge"] == pytest.approx(0.5, rel=1e-9) and out["penetrated"]
     assert out["frequency"] == pytest.approx(1.0, rel=1e-6)
     # vertical line at -160 deg: gauge 20/45
-    out = core.nichols_margin(nichols_line(-160.0, 0.0, 0.0, 4.0), 6.0, 45.0, rng, shape=shape)
+    out = nichols_margin(nichols_line(-160.0, 0.0, 0.0, 4.0), 6.0, 45.0, rng, shape=shape)
     assert out["gauge"] == pytest.approx(20 / 45, rel=1e-9)
     # a line clear of the zone
-    out = core.nichols_margin(nichols_line(-180.0, 8.0, 30.0, 0.0), 6.0, 45.0, rng, shape=shape)
+    out = nichols_margin(nichols_line(-180.0, 8.0, 30.0, 0.0), 6.0, 45.0, rng, shape=shape)
     assert out["gauge"] == pytest.approx(8 / 6, rel=1e-9) and not out["penetrated"]
     # Level 2/3 zone (3 dB, 22.5 deg): the +3 dB line touches it -> normalized exactly 1
-    out = core.nichols_margin(nichols_line(-180.0, 3.0, 30.0, 0.0), 6.0, 45.0, rng, shape=shape,
+    out = nichols_margin(nichols_line(-180.0, 3.0, 30.0, 0.0), 6.0, 45.0, rng, shape=shape,
                               level23=(3.0, 22.5))
     assert out["normalized"] == pytest.approx(1.0, rel=1e-8)
 
@@ -145,11 +154,11 @@ def test_nichols_oblique_line_ellipse_and_diamond():
     x0, y0, a, b = (p0 + 180) / pm, g0 / gm, dp / pm, dg / gm
     dist = abs(x0 * b - y0 * a) / math.hypot(a, b)
     rng = (math.exp(-6), math.exp(6))
-    out = core.nichols_margin(nichols_line(p0, g0, dp, dg), gm, pm, rng)
+    out = nichols_margin(nichols_line(p0, g0, dp, dg), gm, pm, rng)
     assert out["gauge"] == pytest.approx(dist, rel=1e-8)
     t = np.linspace(-6, 6, 2_000_001)
     l1 = np.min(np.abs(x0 + a * t) + np.abs(y0 + b * t))
-    out = core.nichols_margin(nichols_line(p0, g0, dp, dg), gm, pm, rng, shape="diamond")
+    out = nichols_margin(nichols_line(p0, g0, dp, dg), gm, pm, rng, shape="diamond")
     assert out["gauge"] == pytest.approx(l1, rel=1e-6)
 
 
@@ -171,10 +180,10 @@ def test_rms_equals_lyapunov(seed):
     m = random_stable(seed)
     P = sla.solve_continuous_lyapunov(m.A, -m.B @ m.B.T)
     exact = math.sqrt(float((m.C @ P @ m.C.T)[0, 0]))
-    out = core.rms(m, w_range=(1e-4, 1e5))
+    out = rms(m, w_range=(1e-4, 1e5))
     assert out["rms"] == pytest.approx(exact, rel=0.01)
     # band-limited: the integral over two halves adds up
-    a = core.rms(m, w_range=(1e-4, 10.0))["variance"] + core.rms(m, w_range=(10.0, 1e5))["variance"]
+    a = rms(m, w_range=(1e-4, 10.0))["variance"] + rms(m, w_range=(10.0, 1e5))["variance"]
     assert a == pytest.approx(out["variance"], rel=0.01)
 
 
@@ -195,13 +204,13 @@ def test_rms_equals_seeded_time_simulation():
         x = Ad @ x + noise[k]
         y[k] = m.C[0] @ x
     sim = math.sqrt(np.mean(y[steps // 10:] ** 2))
-    out = core.rms(m, w_range=(1e-4, 1e5))
+    out = rms(m, w_range=(1e-4, 1e5))
     assert out["rms"] == pytest.approx(sim, rel=0.05)
 
 
 def test_rms_with_shaped_input_psd():
     """First-order shaping: Phi(w) = 1/(1 + w^2) through H = 1 is the variance of 1/(s+1): 1/2."""
-    out = core.rms(lambda w: np.ones_like(w), w_range=(1e-5, 1e6), input_psd=lambda w: 1 / (1 + w ** 2))
+    out = rms(lambda w: np.ones_like(w), w_range=(1e-5, 1e6), input_psd=lambda w: 1 / (1 + w ** 2))
     assert out["variance"] == pytest.approx(0.5, rel=1e-3)
 
 
@@ -209,17 +218,17 @@ def test_model_following_cost_closed_form():
     """H = 2 H_cmd e^{-0.1 s}: dG = 6.0206 dB everywhere, dphase = -5.7296 w deg."""
     Hc = lambda w: 1.0 / (1j * w + 1.0)
     H = lambda w: 2.0 * np.exp(-0.1j * w) / (1j * w + 1.0)
-    out = core.model_following_cost(H, Hc, (0.1, 10.0), n_points=20)
+    out = model_following_cost(H, Hc, (0.1, 10.0), n_points=20)
     w = np.geomspace(0.1, 10.0, 20)
     J = 20 / 20 * np.sum((20 * math.log10(2.0)) ** 2 + 0.01745 * np.degrees(0.1 * w) ** 2)
     assert out["cost"] == pytest.approx(J, rel=1e-12)
-    assert core.model_following_cost(Hc, Hc, (0.1, 10.0))["cost"] == pytest.approx(0.0, abs=1e-20)
+    assert model_following_cost(Hc, Hc, (0.1, 10.0))["cost"] == pytest.approx(0.0, abs=1e-20)
 
 
 def test_first_order_loes_recovers_exact_model():
     K, T, tau = 3.0, 0.8, 0.12
     H = lambda w: K * np.exp(-1j * w * tau) / (1j * w * T + 1)
-    out = core.first_order_loes(H, (0.1, 10.0))
+    out = first_order_loes(H, (0.1, 10.0))
     assert out["gain"] == pytest.approx(K, rel=1e-8)
     assert out["time_constant"] == pytest.approx(T, rel=1e-8)
     assert out["delay"] == pytest.approx(tau, rel=1e-7, abs=1e-9)
@@ -229,7 +238,7 @@ def test_first_order_loes_recovers_exact_model():
 def test_eigenvalue_derivatives_match_finite_differences():
     rng = np.random.default_rng(3)
     A, dA = rng.normal(size=(5, 5)), rng.normal(size=(2, 5, 5))
-    lam, dlam = core.eigenvalue_derivatives(A, dA)
+    lam, dlam = eigenvalue_derivatives(A, dA)
     h = 1e-7
     for k in range(2):
         lp = np.linalg.eigvals(A + h * dA[k])
@@ -242,5 +251,5 @@ def test_eigenvalue_derivatives_match_finite_differences():
 def test_rate_limit_onset_closed_form():
     """F = 1/(s+1): w A / sqrt(1+w^2) = R  <=>  w = R / sqrt(A^2 - R^2)."""
     F = tf_model([1.0], [1.0, 1.0])
-    out = core.rate_limit_onset(F, rate_limit=2.0, amplitude=5.0, w_range=(0.01, 100))
+    out = rate_limit_onset(F, rate_limit=2.0, amplitude=5.0, w_range=(0.01, 100))
     assert out["onset_frequency"] == pytest.approx(2.0 / math.sqrt(25.0 - 4.0), rel=1e-10)
