@@ -57,7 +57,8 @@ LOW_RANGE = margin_level("rigid", "w_range")
 STRUCTURAL_RANGE = margin_level("structural", "w_range")
 #: Exclusion zones (gm dB, pm deg, shape) when the design has no Nichols spec.
 LOW_ZONE = (margin_level("rigid", "gm_level12"), margin_level("rigid", "pm_level12"), "ellipse")
-STRUCTURAL_ZONE = (margin_level("structural", "gm_level12"), margin_level("structural", "pm_level12"), "ellipse")
+STRUCTURAL_ZONE = (margin_level("structural", "gm_level12"), margin_level("structural", "pm_level12"),
+                   "ellipse")
 #: Frequency span of the report's figures, rad/s, and base density (points per decade).
 W_SPAN = (0.01, 100.0)
 POINTS_PER_DECADE = 150

@@ -475,8 +475,7 @@ def analysis_path(analysis, kind: str, axis: str, gradient: bool = False) -> Fre
     memo = analysis_memo(analysis)
     grids = None if memo is None else memo.setdefault(("grids", kind, axis), {})
     return FrequencyFunction(evaluate=evaluate, evaluate_gradient=evaluate_gradient, exact=True,
-                                  name=f"{kind} {axis}", grid_memo=grids,
-                                  n_gains=len(analysis.gain_names))
+                             name=f"{kind} {axis}", grid_memo=grids, n_gains=len(analysis.gain_names))
 
 
 class _NoGradient(Exception):

@@ -66,9 +66,10 @@ def first_order_loes(H, w_range=(0.1, 10.0), n_points: int = 40, gradient: bool 
     Minimises the model-following cost of
     :func:`~workbench.specs.model_following.model_following_cost` (gain error in dB, phase error in
     deg weighted by :data:`~workbench.specs.model_following.PHASE_WEIGHT`) at ``n`` log-spaced
-    frequencies (phase unwrapped from the low end). The ADS-33E heave fit ``hdot/dcol`` gives ``T_hdot`` and ``tau_hdot`` this way.
-    The gradient follows from the optimality condition ``grad_p J(p*, g) = 0`` by the implicit
-    function theorem, with the full Hessian (Gauss-Newton term plus residual curvature in T).
+    frequencies (phase unwrapped from the low end). The ADS-33E heave fit ``hdot/dcol`` gives
+    ``T_hdot`` and ``tau_hdot`` this way. The gradient follows from the optimality condition
+    ``grad_p J(p*, g) = 0`` by the implicit function theorem, with the full Hessian (Gauss-Newton
+    term plus residual curvature in T).
 
     Parameters
     ----------
