@@ -52,7 +52,7 @@ The procedure:
    steps: a DMO stopped there, before its own end, has a *best design so far*, not a
    Pareto-optimal one (:attr:`DmoOutcome.complete`, :func:`best_step_label`).
 
-Table (``dmo.csv``, one row per step, the columns ``workbench.report.plots.DMO_COLUMNS`` reads):
+Table (``dmo.csv``, one row per step, the columns ``workbench.report.dmo_figures.DMO_COLUMNS`` reads):
 ``step``, ``margin_percent`` (of the specs being tightened), ``feasible``, ``pareto`` (True on
 the Pareto-optimal step of a DMO that reached its own end; all False while it runs and when
 ``--steps`` stopped it, whose best step so far is the last feasible one); per DMO

@@ -144,7 +144,7 @@ def structural_mode_damping(plant, closed_loop) -> dict[str, float]:
 def design_row(design, x, evaluation=None) -> dict[str, Any]:
     """One table row of a design at free gains ``x``.
 
-    Columns (the convention of ``workbench.report.plots.DMO_COLUMNS``): ``raw:<spec key>``
+    Columns (the convention of ``workbench.report.dmo_figures.DMO_COLUMNS``): ``raw:<spec key>``
     (dict-valued raws flattened to ``raw:<spec key>/<field>``, non-scalar fields left out),
     ``normalized:<spec key>``, ``gain:<name>`` (every gain: free, fixed, tied),
     ``actuator_rms:<axis>`` (RMS actuator position response to the design's turbulence over
