@@ -5,6 +5,9 @@ import numpy as np
 import pytest
 
 from workbench.control import blocks as B
+from workbench.control.plant_fits import crossfeed_gain, fit_inverse_plant
+from workbench.control.structural_feedback import modal_acceleration_weights
+from workbench.errors import ArchitectureError
 from workbench.lti import LinearModel, load_model
 
 W = np.logspace(-2, 2, 300)
@@ -14,7 +17,9 @@ W = np.logspace(-2, 2, 300)
     B.acah_command_model("lateral"), B.acah_command_model("longitudinal"),
     B.first_order_command_model("heave"), B.first_order_command_model("yaw"),
     B.first_order_command_model("trc"), B.PadeDelay(0.08, 3), B.Notch(16.6, 0.05, 0.7),
-    B.PIDFeedback(2.0, 0.4, 0.3, 0.02), B.StructuralPI(0.01, 10.0), B.Actuator(),
+    B.PIDFeedback(2.0, 0.4, 0.3, 0.02),
+    B.PIDFeedback(0.01, 10.0), B.PIDFeedback(0.01, 10.0, integral_leak=0.1),    # structural PI, Eqn 6.7
+    B.Actuator(),
     B.TurbulenceFilter(0.1, 1.0)])
 def test_realisation_matches_closed_form(block):
     H = block.freqresp(W)[:, 0, 0]
@@ -66,7 +71,7 @@ def test_actuator_8hz_and_delay():
 def test_loes_fit_recovers_a_first_order_plant():
     K, T = -0.7, 0.45
     plant = LinearModel([[-1 / T]], [[K / T]], [[1.0]], inputs=["d"], outputs=["q"])
-    inv = B.fit_inverse_plant(plant, "d", "q")
+    inv = fit_inverse_plant(plant, "d", "q")
     assert inv.gain == pytest.approx(K, rel=1e-6)
     assert inv.time_constant == pytest.approx(T, rel=1e-6)
     assert inv.fit_cost < 1e-8
@@ -76,7 +81,7 @@ def test_loes_fit_recovers_a_first_order_plant():
 
 def test_crossfeed_eqn_6_5_cancels_the_off_axis_response():
     plant = load_model("hover_latdir_multibody")
-    g = B.crossfeed_gain(plant, "dlat", "dped", "r")
+    g = crossfeed_gain(plant, "dlat", "dped", "r")
     w = np.logspace(np.log10(0.5), np.log10(5.0), 20)
     G = plant.freqresp(w, inputs=["dlat", "dped"], outputs=["r"])[:, 0, :]
     without, with_cf = np.abs(G[:, 0]), np.abs(G[:, 0] + g * G[:, 1])
@@ -91,14 +96,32 @@ def test_pid_integral_tied_to_ratio_times_p():
     assert pid.transfer([1e-4])[0] * s == pytest.approx(3.0 * 0.4, rel=1e-3)
 
 
+def test_pid_paths_are_the_filters_the_architecture_wires():
+    """Each path of a feedback entry, wired on its own with its gain left to the LFT
+    (``PIDFeedback.path_filter``), is its closed form: P 1, I 1/(s + leak), D s/(tau s + 1); the
+    block is their gain-weighted sum with I = R P (Sec. 6.1.7.1; Eqn 6.7 with the leak)."""
+    s = 1j * W
+    tau, leak = 0.02, 0.1
+    closed = {"P": np.ones_like(s), "I": 1 / (s + leak), "D": s / (tau * s + 1)}
+    for kind, want in closed.items():
+        model = B.transfer_function_model(*B.PIDFeedback.path_filter(kind, tau, leak), "e", "u", kind)
+        assert np.max(np.abs(model.freqresp(W)[:, 0, 0] - want) / np.abs(want)) < 1e-12
+    pid = B.PIDFeedback(2.0, 0.4, 0.3, tau, leak)
+    assert pid.path_gains() == pytest.approx({"P": 2.0, "I": 0.8, "D": 0.3})
+    total = sum(g * closed[k] for k, g in pid.path_gains().items())
+    assert np.max(np.abs(pid.transfer(W) - total) / np.abs(total)) < 1e-12
+    with pytest.raises(ArchitectureError, match="unknown feedback path"):
+        B.PIDFeedback.path_filter("Q")
+
+
 def test_modal_acceleration_eqn_6_6():
-    w = B.modal_acceleration_weights("a_left", "a_right", "p_dot", 38.7)
+    w = modal_acceleration_weights("a_left", "a_right", "p_dot", 38.7)
     assert w == {"a_left": 0.5, "a_right": -0.5, "p_dot": -38.7}
-    w = B.modal_acceleration_weights("a_left", "a_right", "w_dot", 1.0, symmetric=True)
+    w = modal_acceleration_weights("a_left", "a_right", "w_dot", 1.0, symmetric=True)
     assert w == {"a_left": 0.5, "a_right": 0.5, "w_dot": -1.0}
     # on the multibody lat/dir model the isolated signal is exactly 32.5 eta_ddot (Eqn 5.42)
     plant = load_model("hover_latdir_multibody")
-    w = B.modal_acceleration_weights("a_z_wingtip", None, "p_dot", -38.7)
+    w = modal_acceleration_weights("a_z_wingtip", None, "p_dot", -38.7)
     rows = plant.output_index(list(w))
     C = sum(wt * plant.C[i] for wt, i in zip(w.values(), rows))
     D = sum(wt * plant.D[i] for wt, i in zip(w.values(), rows))

@@ -20,7 +20,8 @@ from workbench.cli import main
 from workbench.control import (Actuator, Architecture, ArchitectureDefinition, AxisDefinition,
                                FeedbackDefinition, InverseDefinition, NacelleController, NacelleDefinition,
                                SignalRef, first_order_command_model)
-from workbench.control.blocks import Notch, crossfeed_gain, fit_inverse_plant
+from workbench.control.blocks import Notch
+from workbench.control.plant_fits import crossfeed_gain, fit_inverse_plant
 from workbench.control.control_law import export_controller, tustin
 from workbench.control.gains import GainDefinition, gain_table
 from workbench.design import load_design

@@ -8,7 +8,7 @@ from scipy.optimize import brentq
 
 from workbench.config import loads_yaml
 from workbench.design import architecture_from_sections
-from workbench.control.blocks import pi_closed_loop_mode
+from workbench.control.structural_feedback import pi_closed_loop_mode
 from workbench.lti import LinearModel
 
 

@@ -53,8 +53,9 @@ from workbench.control.analysis import PATH_KINDS, Response
 from workbench.control.architecture_definition import (ArchitectureDefinition, AxisDefinition,
                                                        FeedbackDefinition, NacelleDefinition, SignalRef)
 from workbench.control.blocks import (Actuator, CommandModel, InversePlant, PadeDelay, TurbulenceFilter,
-                                      _static, _tf_model, crossfeed_gain, fit_inverse_plant)
+                                      static_model, transfer_function_model)
 from workbench.control.gains import GainTable
+from workbench.control.plant_fits import crossfeed_gain, fit_inverse_plant
 from workbench.errors import ArchitectureError, ConfigError
 from workbench.lti.linear_model import LinearModel
 
@@ -434,7 +435,7 @@ class Architecture:
         ext_out: list[str] = []
 
         def ident(inp, out, name):
-            blocks.append(_static([[1.0]], [inp], [out], name))
+            blocks.append(static_model([[1.0]], [inp], [out], name))
 
         axes = list(self._axes.values())
         used_y: list[str] = []
@@ -454,7 +455,7 @@ class Architecture:
         driven = [ax.actuator_input for ax in axes]
         # plant-output inputs of Cf, with the output disturbances added (measured signals)
         for o in used_y:
-            blocks.append(_static([[1.0]], [f"y:{o}"], [f"y:{o}/sig"], f"y:{o}"))
+            blocks.append(static_model([[1.0]], [f"y:{o}"], [f"y:{o}/sig"], f"y:{o}"))
             ident(f"ym:{o}/in", f"ym:{o}", f"ym:{o}")
             conns.append((f"y:{o}/sig", f"ym:{o}/in", 1.0))
         ident("turbulence", "turbulence/sig", "turbulence")
@@ -530,14 +531,14 @@ class Architecture:
                           (f"{a}/ceti/out", f"u:{ax.actuator_input}/in", 1.0)]
             # response
             ws = list(ax.response.items())
-            blocks.append(_static([[w for _, w in ws]], [f"{a}/resp/{o}" for o, _ in ws], [f"{a}/response"],
+            blocks.append(static_model([[w for _, w in ws]], [f"{a}/resp/{o}" for o, _ in ws], [f"{a}/response"],
                                   f"{a}/resp"))
             conns += [(f"ym:{o}", f"{a}/resp/{o}", 1.0) for o, _ in ws]
             ext_out += [f"{a}/response", f"{a}/command_model"]
             # feedback entries
             for e in ax.entries:
                 ws = list(e.weights.items())
-                blocks.append(_static([[w for _, w in ws]], [f"{e.label}/meas/{o}" for o, _ in ws],
+                blocks.append(static_model([[w for _, w in ws]], [f"{e.label}/meas/{o}" for o, _ in ws],
                                       [f"{e.label}/meas"], f"{e.label}/meas"))
                 conns += [(f"ym:{o}", f"{e.label}/meas/{o}", 1.0) for o, _ in ws]
                 prev = f"{e.label}/meas"
@@ -552,7 +553,7 @@ class Architecture:
                 for kind, m, tau in e.paths:
                     lab = self._uses[m].label
                     num, den = {"P": ([1.0], [1.0]), "I": ([1.0], [1.0, tau]), "D": ([1.0, 0.0], [tau, 1.0])}[kind]
-                    blocks.append(_tf_model(num, den, f"{lab}/f/in", f"z:{lab}", f"{lab}/f"))
+                    blocks.append(transfer_function_model(num, den, f"{lab}/f/in", f"z:{lab}", f"{lab}/f"))
                     conns.append((f"{e.label}/err", f"{lab}/f/in", 1.0))
                     ident(f"v:{lab}", f"v:{lab}/sig", f"v:{lab}")
                     conns.append((f"v:{lab}/sig", f"{a}/ucmd/in" if e.structural else f"{a}/rigid/in", 1.0))

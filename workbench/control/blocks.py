@@ -19,20 +19,18 @@ rebuilt from the text and checked on a limiting case):
 * Eqn 6.3 (TRC): ``(u or v)/delta = 10 / (5 s + 1)`` ft/s/in.
 * Eqn 6.4 (notch): ``N(s) = (s^2 + 2 zeta_num w s + w^2) / (s^2 + 2 zeta_den w s + w^2)``;
   ``N(0) = N(inf) = 1`` and ``|N(jw)| = zeta_num/zeta_den`` at the notch frequency.
-* Eqn 6.5 (crossfeed): gain = - (off-axis response to the "from" control) / (off-axis response
-  to the "to" control), flat at low-to-mid frequency; applying it cancels the off-axis response.
-* Eqn 6.6 (modal acceleration): ``a_mode = (a_left -+ a_right)/2 - (CG response) * arm``.
-* Eqn 6.7 / C.28-C.29 (structural PI): ``K(s) = P (1 + R/s)``, ``R = K_I/K_P`` ~ 3-15.
-* Eqns C.30-C.34 (PI on an isolated mode ``eta_ddot/delta = n s^2/(s^2 + 2 zeta w s + w^2)``,
-  negative feedback ``delta = -K(s) eta_ddot``): the closed-loop characteristic polynomial is
-  ``(1 + P n) s^2 + (2 zeta w + P n R) s + w^2``, so ``w_cl = w / sqrt(1 + P n)`` (C.33) and
-  ``zeta_cl = (zeta + P n R / (2 w)) / sqrt(1 + P n)`` (C.34). Limiting case P = 0 returns the
-  open-loop mode.
+* Eqn 6.7 / C.28-C.29 (structural PI): ``K(s) = P (1 + R/s)``, ``R = K_I/K_P`` ~ 3-15
+  (:class:`PIDFeedback`, as every feedback entry).
+
+The LOES inverse-plant fit and the crossfeed gain (Sec. 6.1.4, Eqn 6.5) are in
+:mod:`workbench.control.plant_fits`; the structural-feedback signal and App. C's closed-loop mode
+(Eqns 6.6, C.30-C.34) in :mod:`workbench.control.structural_feedback`.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Sequence
 
 import numpy as np
 
@@ -54,15 +52,40 @@ ACTUATOR_NATURAL_FREQUENCY_HZ = 8.0
 ACTUATOR_DAMPING = 0.7
 
 
-def _static(D, inputs, outputs, name) -> LinearModel:
+def static_model(D, inputs: Sequence[str], outputs: Sequence[str], name: str) -> LinearModel:
+    """A block without states, ``y = D u``: a gain, a sum or a named junction of the wiring.
+
+    Parameters
+    ----------
+    D : array_like, shape (n_outputs, n_inputs)
+        Gains (output units per input unit).
+    inputs, outputs : sequence of str
+        Signal names.
+    name : str
+        Block name.
+    """
     D = np.atleast_2d(np.asarray(D, dtype=float))
     return LinearModel(np.zeros((0, 0)), np.zeros((0, D.shape[1])), np.zeros((D.shape[0], 0)), D,
                        states=[], inputs=inputs, outputs=outputs, name=name)
 
 
-def _tf_model(num, den, inp: str, out: str, name: str) -> LinearModel:
-    """Observable-canonical realisation of a proper SISO transfer function ``num/den``
-    (coefficients in descending powers of s)."""
+def transfer_function_model(num, den, input: str, output: str, name: str) -> LinearModel:
+    """Observable-canonical realisation of a proper SISO transfer function ``num/den``.
+
+    Parameters
+    ----------
+    num, den : array_like
+        Coefficients in descending powers of s (``den``'s leading zeros are dropped).
+    input, output : str
+        Signal names.
+    name : str
+        Block name; the states are ``<name>/x0``, ``<name>/x1``, ...
+
+    Raises
+    ------
+    ArchitectureError
+        The transfer function is improper (numerator degree above the denominator's).
+    """
     num = np.atleast_1d(np.asarray(num, dtype=float))
     den = np.atleast_1d(np.asarray(den, dtype=float))
     den = np.trim_zeros(den, "f")
@@ -73,7 +96,7 @@ def _tf_model(num, den, inp: str, out: str, name: str) -> LinearModel:
     den = den / den[0]
     d0 = num[0]
     if n == 0:
-        return _static([[d0]], [inp], [out], name)
+        return static_model([[d0]], [input], [output], name)
     # y = d0 u + C x, observable canonical: companion in the last column
     b = num[1:] - d0 * den[1:]
     A = np.zeros((n, n))
@@ -83,7 +106,7 @@ def _tf_model(num, den, inp: str, out: str, name: str) -> LinearModel:
     C = np.zeros((1, n))
     C[0, -1] = 1.0
     return LinearModel(A, B, C, [[d0]], states=[f"{name}/x{i}" for i in range(n)],
-                       inputs=[inp], outputs=[out], name=name)
+                       inputs=[input], outputs=[output], name=name)
 
 
 def _polyval_jw(coeffs, w) -> np.ndarray:
@@ -108,6 +131,25 @@ class _Block:
     def freqresp(self, w) -> np.ndarray:
         """Frequency response of the block's model, shape (len(w), n_outputs, n_inputs)."""
         return self.model().freqresp(np.atleast_1d(np.asarray(w, dtype=float)))
+
+
+class _TransferFunctionBlock(_Block):
+    """A SISO block given by its transfer function (:meth:`coefficients`): input ``<name>/in``,
+    output ``<name>/out``, realised by :func:`transfer_function_model`."""
+
+    def coefficients(self) -> tuple:
+        """Numerator and denominator, descending powers of s."""
+        raise NotImplementedError
+
+    def model(self) -> LinearModel:
+        """Observable-canonical realisation (as many states as the denominator's degree)."""
+        num, den = self.coefficients()
+        return transfer_function_model(num, den, f"{self.name}/in", f"{self.name}/out", self.name)
+
+    def transfer(self, w) -> np.ndarray:
+        """``num(jw)/den(jw)`` at ``w`` (rad/s)."""
+        num, den = self.coefficients()
+        return _polyval_jw(num, w) / _polyval_jw(den, w)
 
 
 # ---------------------------------------------------------------------- command models
@@ -253,9 +295,9 @@ def first_order_command_model(kind: str = "heave", gain: float | None = None,
 
 # ---------------------------------------------------------------------- delay
 @dataclass(frozen=True)
-class PadeDelay(_Block):
+class PadeDelay(_TransferFunctionBlock):
     """Equivalent time delay on the command-model signals sent to the feedback (Sec. 6.1.1),
-    as a Pade approximation of ``exp(-T s)``.
+    as a Pade approximation of ``exp(-T s)`` (``order`` states; ``|transfer| = 1`` exactly).
 
     Parameters
     ----------
@@ -284,16 +326,6 @@ class PadeDelay(_Block):
 
         num, den = control.pade(self.time, self.order)
         return np.asarray(num, dtype=float), np.asarray(den, dtype=float)
-
-    def model(self) -> LinearModel:
-        """State-space realisation (``order`` states)."""
-        num, den = self.coefficients()
-        return _tf_model(num, den, f"{self.name}/in", f"{self.name}/out", self.name)
-
-    def transfer(self, w) -> np.ndarray:
-        """Pade response at ``w`` (rad/s); ``|.| = 1`` exactly."""
-        num, den = self.coefficients()
-        return _polyval_jw(num, w) / _polyval_jw(den, w)
 
 
 # ---------------------------------------------------------------------- inverse plant
@@ -336,7 +368,7 @@ class InversePlant(_Block):
 
     def model(self) -> LinearModel:
         """Static map from ``(q, q_dot)`` to the feedforward actuator command."""
-        return _static([[1.0 / self.gain, self.time_constant / self.gain]],
+        return static_model([[1.0 / self.gain, self.time_constant / self.gain]],
                        [f"{self.name}/q", f"{self.name}/q_dot"], [f"{self.name}/out"], self.name)
 
     def transfer(self, w) -> np.ndarray:
@@ -348,113 +380,11 @@ class InversePlant(_Block):
         return self.gain / _polyval_jw([self.time_constant, 1.0], w)
 
 
-def loes_cost(fit: np.ndarray, data: np.ndarray) -> float:
-    """CONDUIT-style mismatch ``20/n sum[(dB error)^2 + 0.01745 (deg error)^2]``.
-
-    Parameters
-    ----------
-    fit, data : ndarray, complex
-        Frequency responses on the same grid.
-    """
-    ratio = np.log(np.asarray(fit) / np.asarray(data))
-    db = 20.0 / math.log(10.0) * ratio.real
-    deg = np.degrees(ratio.imag)
-    return float(20.0 / len(db) * np.sum(db ** 2 + 0.01745 * deg ** 2))
-
-
-#: Gauss-Newton steps after the trust-region fit of :func:`fit_inverse_plant` (2 parameters,
-#: linear convergence at the rate of the residual's curvature: 5-15 on the LCTR2 fits) and the
-#: relative cost increase a step may show and still be taken (the roundoff of the cost).
-INVERSE_FIT_POLISH_STEPS = 60
-INVERSE_FIT_COST_NOISE = 1e-12
-
-
-def fit_inverse_plant(plant: LinearModel, input: str, output: str, order: int = 0,
-                      w_range: tuple[float, float] = (1.0, 10.0), n_points: int = 40,
-                      name: str = "inverse") -> InversePlant:
-    """Fit ``K/(T s + 1)`` to the bare-airframe ``output/input`` between ``w_range`` (a LOES fit,
-    Sec. 6.1.4) and return its inverse.
-
-    The fit minimises the dB and phase mismatch of :func:`loes_cost` on ``n_points`` log-spaced
-    frequencies (scipy ``least_squares``, started from several time constants and both signs of
-    K so the result does not depend on a lucky start).
-
-    Parameters
-    ----------
-    plant : LinearModel
-        Bare airframe.
-    input, output : str
-        Actuator input (in) and on-axis response (rad/s, ft/s, ...).
-    order : int
-        See :class:`InversePlant`.
-    w_range : (float, float)
-        Fit range, rad/s.
-    n_points : int
-        Fit frequencies.
-
-    Returns
-    -------
-    InversePlant
-    """
-    from scipy.optimize import least_squares
-
-    w = np.logspace(math.log10(w_range[0]), math.log10(w_range[1]), n_points)
-    data = plant.freqresp(w, inputs=[input], outputs=[output])[:, 0, 0]
-    if np.any(data == 0):
-        raise ArchitectureError(f"bare-airframe response {output}/{input} is zero in the fit range; "
-                                "give the inverse gain and time constant", f"model {plant.name!r}")
-
-    db, ph = 20.0 / math.log(10.0), math.sqrt(0.01745) * 180.0 / math.pi
-
-    def residual(x, sign):
-        fit = sign * math.exp(x[0]) / (1j * w * math.exp(x[1]) + 1.0)
-        r = np.log(fit / data)
-        # unwrap the phase error into (-pi, pi] so a sign flip is not a 360 deg error
-        return np.concatenate([db * r.real, ph * np.angle(np.exp(1j * r.imag))])
-
-    def jacobian(x, sign):
-        # d log(fit)/d(ln K) = 1, d log(fit)/d(ln T) = -j w T / (1 + j w T)
-        jwT = 1j * w * math.exp(x[1])
-        d = np.stack([np.ones_like(jwT), -jwT / (1.0 + jwT)], axis=1)
-        return np.concatenate([db * d.real, ph * d.imag])
-
-    best = None
-    for sign in (1.0, -1.0):
-        for T0 in (0.05, 0.3, 1.0, 3.0, 10.0):
-            K0 = float(np.median(np.abs(data) * np.abs(1j * w * T0 + 1.0)))
-            sol = least_squares(residual, [math.log(K0), math.log(T0)], jac=jacobian, args=(sign,),
-                                bounds=([-30.0, math.log(1e-4)], [30.0, math.log(1e3)]),
-                                xtol=1e-15, ftol=1e-15, gtol=1e-15, max_nfev=400)
-            if best is None or sol.cost < best[0].cost - 1e-12:
-                best = (sol, sign)
-    sol, sign = best
-    # polish with Gauss-Newton steps until the optimality condition J^T r = 0 holds to
-    # roundoff: the fitted K, T are then a function of the plant alone, not of the solver's
-    # stopping point (its default tolerances left them ~1e-8 apart across BLAS builds)
-    x = sol.x.copy()
-    for _ in range(INVERSE_FIT_POLISH_STEPS):
-        r, J = residual(x, sign), jacobian(x, sign)
-        step = np.linalg.lstsq(J, -r, rcond=None)[0]
-        trial = np.clip(x + step, [-30.0, math.log(1e-4)], [30.0, math.log(1e3)])
-        rt = residual(trial, sign)
-        # near the optimum the cost changes by less than its own roundoff (~n eps): compare
-        # with a margin, or a correct step is refused on noise
-        if rt @ rt > r @ r * (1 + INVERSE_FIT_COST_NOISE):
-            break
-        x = trial
-        if np.max(np.abs(step)) <= 4 * np.finfo(float).eps * (1.0 + np.max(np.abs(x))):
-            break
-    sol.x = x
-    sol, sign = best
-    K, T = sign * math.exp(sol.x[0]), math.exp(sol.x[1])
-    fit = K / (1j * w * T + 1.0)
-    return InversePlant(K, T, order=order, fit_cost=loes_cost(fit, data), name=name)
-
-
-# ---------------------------------------------------------------------- notch, crossfeed
+# ---------------------------------------------------------------------- notch
 @dataclass(frozen=True)
-class Notch(_Block):
-    """Notch filter, Eqn 6.4: ``(s^2 + 2 zeta_num w s + w^2) / (s^2 + 2 zeta_den w s + w^2)``.
+class Notch(_TransferFunctionBlock):
+    """Notch filter, Eqn 6.4: ``(s^2 + 2 zeta_num w s + w^2) / (s^2 + 2 zeta_den w s + w^2)``
+    (two states).
 
     Parameters
     ----------
@@ -485,60 +415,23 @@ class Notch(_Block):
         w = self.frequency
         return [1.0, 2 * self.damping_num * w, w ** 2], [1.0, 2 * self.damping_den * w, w ** 2]
 
-    def model(self) -> LinearModel:
-        """Two-state realisation."""
-        num, den = self.coefficients()
-        return _tf_model(num, den, f"{self.name}/in", f"{self.name}/out", self.name)
-
-    def transfer(self, w) -> np.ndarray:
-        """Eqn 6.4 at ``w`` (rad/s)."""
-        num, den = self.coefficients()
-        return _polyval_jw(num, w) / _polyval_jw(den, w)
-
-
-def crossfeed_gain(plant: LinearModel, from_input: str, to_input: str, output: str,
-                   w_range: tuple[float, float] = (0.5, 5.0), n_points: int = 30) -> float:
-    """Mixer crossfeed gain from the bare-airframe coupling ratio, Eqn 6.5.
-
-    The off-axis response ``output`` to ``from_input`` is cancelled by adding
-    ``g * from_input`` to ``to_input`` with ``g = -(output/from_input)/(output/to_input)``.
-    The ratio is "generally flat for low to mid frequencies" (Sec. 6.1.6): its magnitude is the
-    geometric mean over ``w_range`` and its sign that of the mean real part (the phase curve).
-
-    Parameters
-    ----------
-    plant : LinearModel
-        Bare airframe.
-    from_input, to_input : str
-        Actuators (in).
-    output : str
-        Off-axis response to remove.
-    w_range : (float, float)
-        rad/s.
-
-    Returns
-    -------
-    float
-        Crossfeed gain, in of ``to_input`` per in of ``from_input``.
-    """
-    w = np.logspace(math.log10(w_range[0]), math.log10(w_range[1]), n_points)
-    G = plant.freqresp(w, inputs=[from_input, to_input], outputs=[output])[:, 0, :]
-    if np.any(G[:, 1] == 0):
-        raise ArchitectureError(f"{output} does not respond to {to_input}; the crossfeed is undefined",
-                                f"model {plant.name!r}")
-    ratio = G[:, 0] / G[:, 1]
-    magnitude = float(np.exp(np.mean(np.log(np.abs(ratio)))))
-    sign = 1.0 if np.mean(ratio.real / np.abs(ratio)) >= 0 else -1.0
-    return -sign * magnitude
-
 
 # ---------------------------------------------------------------------- feedback
 @dataclass(frozen=True)
-class PIDFeedback(_Block):
-    """Rigid-body PID on an error signal (Sec. 6.1.7.1): ``u = P (1 + R/s) e + D s/(tau s+1) e``.
+class PIDFeedback(_TransferFunctionBlock):
+    """PID feedback on an error signal: ``u = [P (1 + R/(s + leak)) + D s/(tau s + 1)] e``.
 
-    The integral gain is tied to the proportional one, ``K_I = R P``, with R = 1/5 of the axis'
-    expected crossover (:func:`integral_ratio_for_crossover`).
+    The form of every feedback entry of the architecture (Fig. 6.1). Rigid-body feedback
+    (Sec. 6.1.7.1) ties the integral gain to the proportional one, ``K_I = R P``, with R = 1/5 of
+    the axis' expected crossover (:func:`integral_ratio_for_crossover`). Structural PI on isolated
+    modal acceleration (Eqns 6.7 and C.28-C.29) is ``K(s) = P (1 + R/s)``, no derivative, with
+    R = K_I/K_P 3-15 in the final designs (10-40 good per App. C.3). A leak > 0 makes the
+    integrator the lag ``1/(s + leak)`` (a washout of the integral).
+
+    Every path is its gain times a unit-gain filter (:meth:`path_filter`): the architecture wires
+    the filters of a feedback entry alone and closes each gain as one entry of its LFT, so the
+    gains vary without re-realising the block; :meth:`model` is the sum of the same filters at
+    this block's gains.
 
     Parameters
     ----------
@@ -550,6 +443,8 @@ class PIDFeedback(_Block):
         D (in per signal unit per 1/s).
     derivative_filter : float
         tau of the derivative's roll-off, s.
+    integral_leak : float
+        leak of the integrator, rad/s (0: a pure integrator).
     name : str
         Input ``<name>/in`` (error), output ``<name>/out``.
     """
@@ -558,111 +453,55 @@ class PIDFeedback(_Block):
     integral_ratio: float = 0.0
     derivative: float = 0.0
     derivative_filter: float = 0.01
+    integral_leak: float = 0.0
     name: str = "pid"
 
-    def model(self) -> LinearModel:
-        """State-space realisation (integrator and derivative filter only where used)."""
-        P, R, Dg, tau = self.proportional, self.integral_ratio, self.derivative, self.derivative_filter
-        num, den = np.array([P]), np.array([1.0])
-        for n2, d2 in ((([P * R], [1.0, 0.0]) if R else ([0.0], [1.0])),
-                       (([Dg, 0.0], [tau, 1.0]) if Dg else ([0.0], [1.0]))):
-            num = np.polyadd(np.polymul(num, d2), np.polymul(n2, den))
-            den = np.polymul(den, d2)
-        return _tf_model(num, den, f"{self.name}/in", f"{self.name}/out", self.name)
+    @staticmethod
+    def path_filter(kind: str, derivative_filter: float = 0.01,
+                    integral_leak: float = 0.0) -> tuple[list[float], list[float]]:
+        """Unit-gain filter of one path: numerator and denominator, descending powers of s.
+
+        Parameters
+        ----------
+        kind : {"P", "I", "D"}
+            ``P``: 1; ``I``: ``1/(s + integral_leak)`` (rad/s); ``D``:
+            ``s/(derivative_filter s + 1)`` (s).
+        derivative_filter, integral_leak : float
+            As the class' parameters.
+        """
+        if kind == "P":
+            return [1.0], [1.0]
+        if kind == "I":
+            return [1.0], [1.0, integral_leak]
+        if kind == "D":
+            return [1.0, 0.0], [derivative_filter, 1.0]
+        raise ArchitectureError(f"unknown feedback path {kind!r} (paths: P, I, D)")
+
+    def path_gains(self) -> dict[str, float]:
+        """Gain of each path: ``P``, ``I = R P`` (per s), ``D`` (times s)."""
+        return {"P": self.proportional, "I": self.proportional * self.integral_ratio, "D": self.derivative}
+
+    def coefficients(self) -> tuple[np.ndarray, np.ndarray]:
+        """The parallel paths over a common denominator (the I and D filters only where used)."""
+        gains = self.path_gains()
+        num, den = np.array([gains.pop("P")]), np.array([1.0])
+        for kind, gain in gains.items():
+            if gain:
+                n2, d2 = self.path_filter(kind, self.derivative_filter, self.integral_leak)
+                num = np.polyadd(np.polymul(num, d2), np.polymul(gain * np.asarray(n2), den))
+                den = np.polymul(den, d2)
+        return num, den
 
     def transfer(self, w) -> np.ndarray:
-        """``K(jw)`` at ``w`` (rad/s)."""
+        """``K(jw)`` at ``w`` (rad/s), from the closed form."""
         s = 1j * np.asarray(w, dtype=float)
-        return self.proportional * (1 + self.integral_ratio / s) + self.derivative * s / (
+        return self.proportional * (1 + self.integral_ratio / (s + self.integral_leak)) + self.derivative * s / (
             self.derivative_filter * s + 1)
 
 
 def integral_ratio_for_crossover(crossover: float) -> float:
     """Rigid-body integral ratio K_I/K_P = crossover/5 (Sec. 6.1.7.1), rad/s."""
     return crossover / 5.0
-
-
-def modal_acceleration_weights(left: str, right: str | None, cg: str, arm: float,
-                               symmetric: bool = False) -> dict[str, float]:
-    """Weights of the isolated modal acceleration, Eqn 6.6.
-
-    ``a_mode = (a_left - a_right)/2 - cg * arm`` (antisymmetric) or ``(a_left + a_right)/2 -
-    cg * arm`` (symmetric), with ``cg`` the CG response the wing-tip sensors also see (roll
-    acceleration times the lateral arm for the antisymmetric mode; CG vertical acceleration with
-    ``arm = 1`` for the symmetric one). With ``right=None`` the plant already gives the combined
-    tip acceleration and ``a_mode = a_left - cg * arm``.
-
-    Returns
-    -------
-    dict
-        ``{plant output: weight}``.
-    """
-    if right is None:
-        weights = {left: 1.0}
-    else:
-        weights = {left: 0.5, right: 0.5 if symmetric else -0.5}
-    weights[cg] = weights.get(cg, 0.0) - arm
-    return weights
-
-
-@dataclass(frozen=True)
-class StructuralPI(_Block):
-    """Structural PI feedback on isolated modal acceleration, Eqns 6.7 and C.28-C.29:
-    ``K(s) = P (1 + R/s)``, R = K_I/K_P (3-15 in the final designs, 10-40 good per App. C.3).
-
-    Parameters
-    ----------
-    proportional : float
-        P, in per ft/s^2.
-    pi_ratio : float
-        R, rad/s.
-    name : str
-        Input ``<name>/in``, output ``<name>/out``.
-    """
-
-    proportional: float
-    pi_ratio: float
-    name: str = "structural_pi"
-
-    def model(self) -> LinearModel:
-        """One integrator state."""
-        return _tf_model([self.proportional, self.proportional * self.pi_ratio], [1.0, 0.0],
-                         f"{self.name}/in", f"{self.name}/out", self.name)
-
-    def transfer(self, w) -> np.ndarray:
-        """``P (1 + R/(jw))``."""
-        return self.proportional * (1 + self.pi_ratio / (1j * np.asarray(w, dtype=float)))
-
-
-def pi_closed_loop_mode(natural_frequency: float, damping: float, control_gain: float,
-                        proportional: float, pi_ratio: float) -> tuple[float, float]:
-    """Closed-loop frequency and damping of an isolated structural mode under structural PI,
-    Eqns C.33-C.34.
-
-    Mode ``eta_ddot/delta = n s^2/(s^2 + 2 zeta w s + w^2)`` with negative feedback
-    ``delta = -P (1 + R/s) eta_ddot``.
-
-    Parameters
-    ----------
-    natural_frequency : float
-        w, rad/s.
-    damping : float
-        zeta.
-    control_gain : float
-        n (modal acceleration per unit control).
-    proportional, pi_ratio : float
-        P and R.
-
-    Returns
-    -------
-    (float, float)
-        ``w_cl = w/sqrt(1 + P n)`` (rad/s) and ``zeta_cl = (zeta + P n R/(2 w))/sqrt(1 + P n)``.
-    """
-    k = 1.0 + proportional * control_gain
-    if k <= 0:
-        raise ArchitectureError("1 + P n must be positive for a closed-loop oscillatory mode")
-    w, z = natural_frequency, damping
-    return w / math.sqrt(k), (z + proportional * control_gain * pi_ratio / (2 * w)) / math.sqrt(k)
 
 
 # ---------------------------------------------------------------------- actuators, nacelles
@@ -766,7 +605,7 @@ class NacelleController(_Block):
             return LinearModel([[0.0]], [[1.0, -1.0, 0.0]], [[P * R]], [[P, -P, -Dg]],
                                states=[f"{n}/integral"], inputs=ins, outputs=[f"{n}/torque"], name=n,
                                metadata=meta)
-        return _static([[P, -P, -Dg]], ins, [f"{n}/torque"], n).replace(metadata=meta)
+        return static_model([[P, -P, -Dg]], ins, [f"{n}/torque"], n).replace(metadata=meta)
 
 
 def nacelle_gains(inertia: float, damping: float = 0.0, stiffness: float = 0.0,
@@ -791,7 +630,7 @@ CETI_REFERENCE = ("Lusardi, Tischler, Blanken, Labows, 'Empirically derived heli
 
 
 @dataclass(frozen=True)
-class TurbulenceFilter(_Block):
+class TurbulenceFilter(_TransferFunctionBlock):
     """Shaping filter of the CETI turbulence entering at one actuator (Sec. 6.1.1).
 
     The CETI transfer-function form and its hover parameters are not available to us (see
@@ -823,12 +662,13 @@ class TurbulenceFilter(_Block):
         if not self.break_frequency > 0:
             raise ArchitectureError("turbulence break_frequency must be > 0", f"block {self.name!r}")
 
+    def coefficients(self) -> tuple[list[float], list[float]]:
+        """Numerator and denominator (descending powers of s)."""
+        return [self.gain * self.break_frequency], [1.0, self.break_frequency]
+
     def model(self) -> LinearModel:
-        """One state."""
-        wb = self.break_frequency
-        return _tf_model([self.gain * wb], [1.0, wb], f"{self.name}/in", f"{self.name}/out",
-                         self.name).replace(metadata={"provenance": self.provenance,
-                                                      "reference": CETI_REFERENCE})
+        """One state; the metadata carries the provenance and :data:`CETI_REFERENCE`."""
+        return super().model().replace(metadata={"provenance": self.provenance, "reference": CETI_REFERENCE})
 
     def transfer(self, w) -> np.ndarray:
         """``gain wb/(jw + wb)``."""
@@ -836,8 +676,7 @@ class TurbulenceFilter(_Block):
         return self.gain * wb / (1j * np.asarray(w, dtype=float) + wb)
 
 
-__all__ = ["COMMAND_MODEL_DEFAULTS", "CommandModel", "acah_command_model", "first_order_command_model",
-           "PadeDelay", "InversePlant", "fit_inverse_plant", "loes_cost", "Notch", "crossfeed_gain",
-           "PIDFeedback", "integral_ratio_for_crossover", "modal_acceleration_weights", "StructuralPI",
-           "pi_closed_loop_mode", "Actuator", "NacelleController", "nacelle_gains", "TurbulenceFilter",
+__all__ = ["COMMAND_MODEL_DEFAULTS", "static_model", "transfer_function_model", "CommandModel",
+           "acah_command_model", "first_order_command_model", "PadeDelay", "InversePlant", "Notch",
+           "PIDFeedback", "integral_ratio_for_crossover", "Actuator", "NacelleController", "nacelle_gains", "TurbulenceFilter",
            "CETI_REFERENCE", "ACTUATOR_NATURAL_FREQUENCY_HZ", "ACTUATOR_DAMPING"]

@@ -66,8 +66,9 @@ from workbench.control.architecture_definition import (ALGEBRAIC_LOOP_OPTIONS, A
                                                        TurbulenceDefinition)
 from workbench.control.blocks import (Actuator, CommandModel, NacelleController, Notch, TurbulenceFilter,
                                       acah_command_model, first_order_command_model,
-                                      integral_ratio_for_crossover, modal_acceleration_weights)
+                                      integral_ratio_for_crossover)
 from workbench.control.architecture import Architecture
+from workbench.control.structural_feedback import modal_acceleration_weights
 from workbench.control.gains import GainDefinition, gain_table
 from workbench.errors import ArchitectureError, ConfigError
 
