@@ -21,7 +21,9 @@ from pathlib import Path
 import control as ct
 import numpy as np
 
+from workbench.control import Architecture
 from workbench.control.analysis import PATH_KINDS
+from workbench.control.signal_names import SignalKind
 from workbench.design import architecture_from_sections
 from workbench.design import load_design
 from workbench.lti import LinearModel
@@ -127,19 +129,22 @@ def python_control_all(arch: Architecture, gains):
     wiring = {}
     for out, inp, gain in arch.connections:
         wiring.setdefault(inp, []).append((owner_out[out], out, gain))
-    for y in arch._y_in:                                  # plant outputs -> controller
-        wiring.setdefault(y, []).append((owner_out[y[2:]], y[2:], 1.0))
-    for u in arch._u_out:                                 # controller -> plant inputs
-        wiring.setdefault(u[2:], []).append((owner_out[u], u, 1.0))
+    ic = arch.interconnection
+    for o in ic.measured:                                 # plant outputs -> controller
+        wiring.setdefault(SignalKind.PLANT_OUTPUT.of(o), []).append((owner_out[o], o, 1.0))
+    for i in ic.driven:                                   # controller -> plant inputs
+        u = SignalKind.PLANT_INPUT.of(i)
+        wiring.setdefault(i, []).append((owner_out[u], u, 1.0))
     configs = [("full", None)] + [(k, a) for a in arch.axes() for k in ("broken", "broken_nostruct")]
     out = []
     for kind, axis in configs:
-        g = gamma * arch._variant(kind, axis) if axis else gamma
+        g = gamma * arch.lft.loop_mask(kind, axis) if axis else gamma
         conns = [[(owner_in[inp], inp)] + srcs for inp, srcs in wiring.items()]
-        conns += [[(owner_in[v], v), (owner_out[z], z, float(gk))] for v, z, gk in zip(arch._v, arch._z, g)]
-        sys = ct.interconnect(systems, connections=conns, inplist=[(owner_in[e], e) for e in arch._ext_in],
-                              outlist=[(owner_out[o], o) for o in arch._ext_out],
-                              inputs=arch._ext_in, outputs=arch._ext_out, check_unused=False)
+        conns += [[(owner_in[v], v), (owner_out[z], z, float(gk))]
+                  for v, z, gk in zip(ic.gain_outputs, ic.gain_inputs, g)]
+        sys = ct.interconnect(systems, connections=conns, inplist=[(owner_in[e], e) for e in ic.inputs],
+                              outlist=[(owner_out[o], o) for o in ic.outputs],
+                              inputs=list(ic.inputs), outputs=list(ic.outputs), check_unused=False)
         out.append(ct.frequency_response(sys, W))
     return out
 
@@ -157,7 +162,8 @@ def check_agreement(arch, gains, pc):
     """The python-control rebuild gives the same numbers (so the comparison is like for like)."""
     an = arch.evaluate(gains)
     full = pc[0]
-    o, i = arch._ext_out.index(f"{arch.axes()[0]}/response"), arch._ext_in.index(f"{arch.axes()[0]}/stick")
+    ic = arch.interconnection
+    o, i = ic.outputs.index(f"{arch.axes()[0]}/response"), ic.inputs.index(f"{arch.axes()[0]}/stick")
     want = np.asarray(full.complex)[o, i]
     got = an.response("command", arch.axes()[0], W).value
     return float(np.max(np.abs(got - want) / np.abs(want)))
@@ -173,7 +179,7 @@ def bench(label, arch):
     t_pc = timed(lambda: python_control_all(arch, g), 2)
     err = check_agreement(arch, g, pc)
     n_paths = len(all_paths(arch))
-    print(f"{label:28s} states {arch.sigma.n_states:4d}  gain uses {len(arch._uses):3d}  free gains "
+    print(f"{label:28s} states {arch.sigma.n_states:4d}  gain uses {len(arch.gain_uses):3d}  free gains "
           f"{len(arch.gain_names):3d}  paths {n_paths:3d}  grid {len(W)}")
     print(f"{'':28s} evaluation {1e3 * t_eval:8.2f} ms   with gradient {1e3 * t_grad:8.2f} ms "
           f"({t_grad / t_eval:4.2f}x, target <= 3)   python-control {1e3 * t_pc:9.1f} ms "

@@ -79,5 +79,5 @@ def test_closed_loop_matrix_and_eigenvalue_gradients(design, request):
 def test_tied_gain_derivative_follows_the_chain_rule(heave):
     """The heave integral gain is tied (crossover/5 x K_hdot): one free gain moves both paths."""
     _, arch = heave
-    uses = [u for u in arch._uses if u.gain == "K_hdot"]
+    uses = [u for u in arch.gain_uses if u.gain == "K_hdot"]
     assert sorted(u.scale for u in uses) == pytest.approx([0.3, 1.0])

@@ -5,7 +5,6 @@ import numpy as np
 import pytest
 from scipy.optimize import linear_sum_assignment
 
-from workbench.control import blocks as B
 
 W = np.logspace(-2, 2, 400)
 
@@ -18,7 +17,7 @@ def _ss(model, inputs, outputs, name):
 def _heave_interconnect(plant, arch, gains, broken=False):
     """Fig. 6.1 for the heave design, independently wired; returns a python-control system."""
     g = arch.gain_table.as_dict(gains)
-    ax = arch._axes["heave"]
+    ax = arch.realised_axes["heave"]
     cm, inv, delay, act, ceti = ax.command_model, ax.inverse, ax.delay, ax.actuator, ax.turbulence
     (ffn,), = [ax.ff_notches]
     rigid, structural = ax.entries

@@ -678,5 +678,5 @@ class TurbulenceFilter(_TransferFunctionBlock):
 
 __all__ = ["COMMAND_MODEL_DEFAULTS", "static_model", "transfer_function_model", "CommandModel",
            "acah_command_model", "first_order_command_model", "PadeDelay", "InversePlant", "Notch",
-           "PIDFeedback", "integral_ratio_for_crossover", "Actuator", "NacelleController", "nacelle_gains", "TurbulenceFilter",
-           "CETI_REFERENCE", "ACTUATOR_NATURAL_FREQUENCY_HZ", "ACTUATOR_DAMPING"]
+           "PIDFeedback", "integral_ratio_for_crossover", "Actuator", "NacelleController", "nacelle_gains",
+           "TurbulenceFilter", "CETI_REFERENCE", "ACTUATOR_NATURAL_FREQUENCY_HZ", "ACTUATOR_DAMPING"]

@@ -61,6 +61,7 @@ from workbench.config import atomic_write, check_writable
 from workbench.control.architecture_definition import (CrossfeedDefinition, FeedbackDefinition,
                                                        InverseDefinition, NacelleDefinition)
 from workbench.control.blocks import Actuator, CommandModel, InversePlant, Notch, PadeDelay
+from workbench.control.signal_names import SignalKind
 from workbench.errors import ConfigError
 from workbench.lti.linear_model import LinearModel
 from workbench.lti.model_files import write_model
@@ -334,7 +335,8 @@ def close_gains(controller: LinearModel, gains: Mapping[str, float], inputs: Seq
     LinearModel
         The law, without the states its inputs do not reach or its outputs do not see.
     """
-    connections = [(f"z:{label}", f"v:{label}", float(g)) for label, g in gains.items() if g != 0.0]
+    connections = [(SignalKind.GAIN_INPUT.of(label), SignalKind.GAIN_OUTPUT.of(label), float(g))
+                   for label, g in gains.items() if g != 0.0]
     law = controller.connect(connections, inputs=inputs, outputs=outputs, name=name)
     return prune_states(law).replace(units=dict(units or {}), metadata=dict(metadata or {}))
 
@@ -455,8 +457,9 @@ def nacelle_law(definition: NacelleDefinition, index: int, sample_rate: float | 
     n = f"nacelle{index}"
     cmd = definition.command or f"{definition.torque}/angle_cmd"
     block = replace(definition.controller, name=n).model()
-    model = block.rename(inputs={f"{n}/angle_cmd": cmd, f"{n}/angle": f"y:{definition.angle}",
-                                 f"{n}/rate": f"y:{definition.rate}"}, outputs={f"{n}/torque": definition.torque},
+    sensor = SignalKind.PLANT_OUTPUT.of
+    model = block.rename(inputs={f"{n}/angle_cmd": cmd, f"{n}/angle": sensor(definition.angle),
+                                 f"{n}/rate": sensor(definition.rate)}, outputs={f"{n}/torque": definition.torque},
                          name=n)
     meta = {**model.metadata, **nacelle_elements(definition, index), "time_domain": "continuous"}
     if sample_rate is not None:
