@@ -393,25 +393,26 @@ class _Wiring:
     def plant_outputs(self, measured: Sequence[str]):
         """``y:<o>`` in, ``ym:<o>`` the measured signal (output disturbances add at ``ym:<o>/in``)."""
         for o in measured:
-            self.blocks.append(static_model([[1.0]], [Y.of(o)], [f"{Y.of(o)}/sig"], Y.of(o)))
+            self.junction(Y.of(o), f"{Y.of(o)}/sig", Y.of(o))
             self.junction(f"{YM.of(o)}/in", YM.of(o), YM.of(o))
             self.connect((f"{Y.of(o)}/sig", f"{YM.of(o)}/in"))
 
     def axis(self, ax: RealisedAxis):
         """Every block of one axis, in the order the states of ``Cf`` list them."""
         a = ax.name
+        loop_break = next(u.label for u in self.uses if u.beta and u.axis == a)
         for signal in ("stick", "disturbance", "injection"):
             self.external_input(f"{a}/{signal}")
         self.connect(*[(f"{a}/disturbance/sig", f"{YM.of(o)}/in", wgt) for o, wgt in ax.disturbance.items()])
         self.command_path(ax)
         self.feedforward(ax)
         self.actuator_command(ax)
-        self.loop_break_and_actuator(ax)
+        self.loop_break_and_actuator(ax, loop_break)
         self.weighted_sum(ax.response, f"{a}/response", f"{a}/resp")
         self.outputs += [f"{a}/response", f"{a}/command_model"]
         for e in ax.entries:
             self.feedback_entry(a, e)
-        self.gain_output(f"{a}/beta", f"{a}/actin/in")
+        self.gain_output(loop_break, f"{a}/actin/in")
 
     def command_path(self, ax: RealisedAxis):
         """The command model (feedforward) and its delayed copy ``<a>/ref`` (the references;
@@ -447,11 +448,12 @@ class _Wiring:
             self.connect((f"{a}/ff", f"{a}/ucmd/in"))
         self.connect((self.notch_chain(f"{a}/rigid", ax.fb_notches), f"{a}/ucmd/in"))
 
-    def loop_break_and_actuator(self, ax: RealisedAxis):
-        """The break ``<a>/ucmd -> z:<a>/beta``, ``v:<a>/beta + <a>/injection -> <a>/actin``, the
-        actuator, its position and rate outputs, the turbulence filter and ``u:<plant input>``."""
+    def loop_break_and_actuator(self, ax: RealisedAxis, loop_break: str):
+        """The break (gain use ``loop_break``): ``<a>/ucmd -> z:<break>``, ``v:<break> +
+        <a>/injection -> <a>/actin``; the actuator, its position and rate outputs, the turbulence
+        filter and ``u:<plant input>``."""
         a = ax.name
-        self.junction(f"{a}/zbeta/in", Z.of(f"{a}/beta"), f"{a}/zbeta")
+        self.junction(f"{a}/zbeta/in", Z.of(loop_break), f"{a}/zbeta")
         self.connect((f"{a}/ucmd", f"{a}/zbeta/in"))
         self.junction(f"{a}/actin/in", f"{a}/actin", f"{a}/actin")
         self.connect((f"{a}/injection/sig", f"{a}/actin/in"))
