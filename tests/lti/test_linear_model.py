@@ -74,6 +74,26 @@ def test_series_feedback_append_agree_with_python_control():
     assert both.n_states == 7 and both.inputs == ("gu0", "gu1", "hu0")
 
 
+def test_append_many_is_the_block_diagonal_and_python_control_append():
+    """``a.append(b, c)`` is scipy's block diagonal of A, B, C, D exactly (it only places
+    blocks), names concatenate in order, it equals python-control's ``append``, and a shared
+    name raises."""
+    from scipy.linalg import block_diag
+
+    from workbench.errors import ModelError
+
+    models = [_random_model(3, 2, 1, 4, "a"), _random_model(1, 1, 2, 5, "b"), _random_model(2, 2, 2, 6, "c")]
+    both = models[0].append(*models[1:])
+    for key in "ABCD":
+        np.testing.assert_array_equal(getattr(both, key), block_diag(*(getattr(m, key) for m in models)))
+    assert both.states == sum((m.states for m in models), ()) and both.name == "a+b+c"
+    ref = control.append(*(m.to_control() for m in models))
+    np.testing.assert_allclose(both.freqresp(W), np.moveaxis(control.frequency_response(ref, W).complex, -1, 0),
+                               rtol=1e-12, atol=1e-14)
+    with pytest.raises(ModelError):
+        models[0].append(models[1], models[0])
+
+
 def test_connect_closes_named_loop():
     # plant 1/(s+1) with unit negative feedback: closed loop 1/(s+2)
     plant = LinearModel([[-1.0]], [[1.0]], [[1.0]], states=["x"], inputs=["u"], outputs=["y"])

@@ -22,7 +22,6 @@ are added fixes the order of the states and signals of ``Cf`` and ``Sigma``.
 """
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass, field
 from typing import NamedTuple, Sequence
 
@@ -192,7 +191,7 @@ def connect_blocks(blocks: Sequence[LinearModel], connections: Sequence[tuple], 
         External signals kept.
     name : str
     """
-    return functools.reduce(LinearModel.append, blocks).connect(connections, inputs=list(inputs),
+    return blocks[0].append(*blocks[1:]).connect(connections, inputs=list(inputs),
                                                                outputs=list(outputs), name=name)
 
 

@@ -343,23 +343,47 @@ class LinearModel:
         return self.add_outputs([self.states[i] + suffix for i in ix], self.A[ix, :], self.B[ix, :])
 
     # ------------------------------------------------------------------ interconnection
-    def append(self, other: "LinearModel", name: str | None = None) -> "LinearModel":
-        """Block-diagonal combination: both models side by side, no connection.
+    def append(self, *others: "LinearModel", name: str | None = None) -> "LinearModel":
+        """Block-diagonal combination: this model and ``others`` side by side, no connection.
+
+        One block-diagonal assembly for any number of models (appending pairwise would copy the
+        growing matrices once per model).
+
+        Parameters
+        ----------
+        *others : LinearModel
+            Models placed after this one, in order.
+        name : str, optional
+            Name of the result (default the names joined by ``+``).
 
         Raises
         ------
         ModelError
-            The two models share a state, input or output name.
+            Two of the models share a state, input or output name.
         """
-        n1, n2 = self.n_states, other.n_states
-        A = np.block([[self.A, np.zeros((n1, n2))], [np.zeros((n2, n1)), other.A]])
-        B = np.block([[self.B, np.zeros((n1, other.n_inputs))], [np.zeros((n2, self.n_inputs)), other.B]])
-        C = np.block([[self.C, np.zeros((self.n_outputs, n2))], [np.zeros((other.n_outputs, n1)), other.C]])
-        D = np.block([[self.D, np.zeros((self.n_outputs, other.n_inputs))],
-                      [np.zeros((other.n_outputs, self.n_inputs)), other.D]])
-        return LinearModel(A, B, C, D, states=self.states + other.states,
-                           inputs=self.inputs + other.inputs, outputs=self.outputs + other.outputs,
-                           units={**self.units, **other.units}, name=name or f"{self.name}+{other.name}",
+        models = (self, *others)
+
+        def diagonal(blocks, rows, columns):
+            out = np.zeros((sum(rows), sum(columns)))
+            r = c = 0
+            for block, nr, nc in zip(blocks, rows, columns):
+                out[r:r + nr, c:c + nc] = block
+                r, c = r + nr, c + nc
+            return out
+
+        n = [m.n_states for m in models]
+        m_in = [m.n_inputs for m in models]
+        p_out = [m.n_outputs for m in models]
+        units = {}
+        for m in models:
+            units.update(m.units)
+        return LinearModel(diagonal([m.A for m in models], n, n), diagonal([m.B for m in models], n, m_in),
+                           diagonal([m.C for m in models], p_out, n),
+                           diagonal([m.D for m in models], p_out, m_in),
+                           states=sum((m.states for m in models), ()),
+                           inputs=sum((m.inputs for m in models), ()),
+                           outputs=sum((m.outputs for m in models), ()),
+                           units=units, name=name or "+".join(m.name for m in models),
                            metadata=dict(self.metadata))
 
     def connect(self, connections: Sequence[tuple[str, str, float] | tuple[str, str]],
