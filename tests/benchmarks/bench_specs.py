@@ -42,11 +42,12 @@ import numpy as np
 
 HERE = Path(__file__).resolve()
 ROOT = Path(os.environ.get("BENCH_SPECS_ROOT", HERE.parents[2]))
-sys.path.insert(0, str(ROOT / "tests" / "specs"))
+# the toy plant is a test helper of this checkout (tests/support), also when timing another revision
+sys.path.insert(0, str(HERE.parents[1]))
 
 
 def flexible_latdir_architecture(n_extra_modes=47):
-    from toy_analysis import latdir_toy
+    from support.toy_analysis import latdir_toy
     from workbench.config import load_yaml
     from workbench.design import architecture_from_sections
 
@@ -103,7 +104,7 @@ def measure(label, arch, repeat, fd=True):
 
 
 def cases(repeat, fd):
-    from workbench.design import architecture_from_sections
+    from workbench.design import load_design
 
     latdir = load_design(ROOT / "designs" / "lctr_hover_latdir.yaml").architecture
     yield measure("LCTR2 hover lat/dir design (designs/lctr_hover_latdir.yaml)", latdir, repeat, fd)
@@ -114,7 +115,7 @@ def cases(repeat, fd):
 def baseline(rev, repeat, fd):
     """Run this script on the files of revision ``rev`` in a subprocess; its measurements."""
     with tempfile.TemporaryDirectory(prefix="bench_specs_") as tmp:
-        paths = ["workbench", "specs", "designs", "models", "tests/specs/toy_analysis.py"]
+        paths = ["workbench", "specs", "designs", "models"]
         archive = subprocess.run(["git", "-C", str(HERE.parents[2]), "archive", rev, *paths],
                                  check=True, capture_output=True).stdout
         subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)

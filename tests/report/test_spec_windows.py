@@ -6,7 +6,6 @@ matplotlib backend or uses pyplot."""
 from __future__ import annotations
 
 import ast
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -18,10 +17,8 @@ from workbench.report import plots as P
 from workbench.report.spec_windows import draw_spec_window, level_bar, spec_window
 from workbench.specs.nichols import nichols_gauge
 
-# the spec cases and the toy analysis of the spec tests (tests/specs is not a package)
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "specs"))
-from test_gradients import CASES, make  # noqa: E402
-from toy_analysis import LATDIR_GAINS, ToyAnalysis, latdir_toy  # noqa: E402
+from support.spec_cases import CASES, make
+from support.toy_analysis import LATDIR_GAINS, ToyAnalysis, latdir_toy
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -4,45 +4,14 @@ import numpy as np
 import pytest
 
 from workbench.control.analysis import Analysis, Response
-from workbench.specs import get_spec_class, list_specs
+from workbench.specs import list_specs
 
-from toy_analysis import LATDIR_GAINS, ToyAnalysis, central_difference, latdir_toy, siso_toy
-
-CASES = [
-    ("EigLcG1", "all", {}),
-    ("EigDpG1", "band_0_5", {"band": [0, 5]}),
-    ("EigDpG1", "band_10_18", {"band": [10, 18]}),
-    ("StbMgG1", "roll", {}),
-    ("StbMgG2", "roll", {}),
-    ("StbMgG1", "yaw", {"w_range": [0.1, 100]}),
-    ("NicMgG1", "roll", {}),
-    ("NicMgSt", "roll", {}),
-    ("NicMgSt", "roll", {"shape": "diamond"}),
-    ("ModFoG2", "roll", {}),
-    ("ModFoG2", "yaw", {"w_range": [0.1, 4.0]}),
-    ("DstBwG1", "roll", {}),
-    ("DstPkG1", "yaw", {}),
-    ("CrsMnG2", "roll", {}),
-    ("CrsLnG1", "yaw", {}),
-    ("OlpOpG1", "roll", {"rate_limit": 20.0, "stick_amplitude": 1.0}),
-    ("RmsAcG1", "strain", {"signal": "strain_root_beam", "level12": 5e-5, "level23": 1.5e-4}),
-    ("RmsAcG1", "roll", {"path": "turbulence_actuator", "type_": "summed"}),
-    ("FreHeH1", "roll", {}),
-    ("BnwAtH1", "roll", {}),
-    ("BnwAtH1", "roll", {"boundaries": "lctr2", "response_type": "rate"}),
-    ("RisLoG1", "yaw", {}),
-]
-
+from support.spec_cases import CASES, make
+from support.toy_analysis import LATDIR_GAINS, ToyAnalysis, central_difference, latdir_toy, siso_toy
 
 @pytest.fixture(scope="module")
 def analysis():
     return ToyAnalysis(latdir_toy(), LATDIR_GAINS.copy())
-
-
-def make(name, axis, params):
-    params = dict(params)
-    typ = params.pop("type_", None)
-    return get_spec_class(name)(axis, type=typ, **params)
 
 
 def test_toy_is_an_analysis(analysis):

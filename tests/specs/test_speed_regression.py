@@ -82,7 +82,7 @@ def _perturbed(plant, seed):
 
 def _cases(seed=0):
     """``{case name: (specs, architecture, [gain vectors])}`` on the plants probed by ``seed``."""
-    from toy_analysis import latdir_toy
+    from support.toy_analysis import latdir_toy
     from workbench.config import load_yaml
     from workbench.control.architecture import Architecture
     from workbench.control.gains import gain_table
@@ -244,7 +244,7 @@ def test_every_spec_value_and_gradient_unchanged(case, current, probed, referenc
 if __name__ == "__main__":
     import subprocess
 
-    sys.path.insert(0, str(Path(__file__).resolve().parent))     # toy_analysis, as conftest.py does for pytest
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # tests/: support.*, as pytest's pythonpath does
     if "--write" not in sys.argv:
         sys.exit("usage: python tests/specs/test_speed_regression.py --write")
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,

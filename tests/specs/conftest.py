@@ -1,5 +1,0 @@
-"""Make the test helpers of this folder (``toy_analysis``) importable."""
-import os
-import sys
-
-sys.path.insert(0, os.path.dirname(__file__))
