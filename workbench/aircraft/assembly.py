@@ -21,6 +21,7 @@ from typing import Any, Sequence
 import casadi as ca
 import numpy as np
 
+from workbench.aircraft.hub import RotorBody
 from workbench.aircraft.rigid_body import RIGID_STATES, Fuselage
 from workbench.aircraft.tree import Body, BodyTree, FrameMotion, propagate, transfer_loads
 from workbench.errors import ModelError, SignalError
@@ -124,6 +125,14 @@ class Aircraft:
         ``psi`` has one azimuth per distinct rotor speed (:attr:`clock_speeds`, rad/s), so a
         tail rotor keeps its own azimuth; a scalar ``psi`` is broadcast to every clock (the
         harmonic balance and the MBC sample each rotor over its own revolution).
+    control_limits : dict
+        Pilot input -> ``(low, high)`` range a trim may use (the file's ``controls.limits``;
+        empty: no limits).
+    trim_options : dict
+        The file's ``trim`` section, as read.
+    jacobians : Jacobians
+        Exact derivatives of the residual and outputs, compiled on first use and kept for
+        the trims and linearizations of this aircraft.
     """
 
     def __init__(self, tree: BodyTree, bodies: dict[str, Body], mixing: Mixing,
@@ -133,13 +142,14 @@ class Aircraft:
         self.environment = dict(environment)
         self.name, self.units, self.source = name, dict(units or {}), source
         self.sensors = list(sensors)
+        self.control_limits: dict[str, tuple[float, float]] = {}
+        self.trim_options: dict = {}
         root = bodies[tree.root]
         if not isinstance(root, Fuselage):
             raise ModelError("the root body must be the fuselage (kind: fuselage)",
                              tree.specs[tree.root].location)
         for name in tree.order:
-            if hasattr(bodies[name], "attach"):
-                bodies[name].attach([tree.specs[c] for c in tree.children(name)])
+            bodies[name].attach([tree.specs[c] for c in tree.children(name)])
         self._order_states()
         self.plant_inputs = tuple(i for n in tree.order for i in bodies[n].plant_inputs)
         self.inputs = tuple(mixing.pilot_inputs) + self.plant_inputs
@@ -157,7 +167,7 @@ class Aircraft:
         pairs = []
         for name in self.tree.order:
             body = self.bodies[name]
-            inflow = set(getattr(body, "inflow_state_names", ()))
+            inflow = set(body.inflow_state_names)
             for s in body.state_names:
                 groups["rigid" if body.group == "rigid" else
                        "inflow" if s in inflow else "structure"].append(s)
@@ -173,10 +183,9 @@ class Aircraft:
         """One azimuth ``psi_k = Omega_k t`` per distinct rotor speed (rotors of one speed
         keep their relative phase); ``clock_speeds[0]`` is the first rotor's (reference)."""
         speeds: list[float] = []
-        for name in self.tree.order:
-            body = self.bodies[name]
-            model = getattr(body, "model", None)
-            if model is None or model.rotation_speed <= 0.0:
+        for body in self.rotors():
+            model = body.model
+            if model.rotation_speed <= 0.0:
                 continue
             match = [k for k, w in enumerate(speeds)
                      if abs(w - model.rotation_speed) <= 1e-9 * w]
@@ -188,10 +197,8 @@ class Aircraft:
     def state_rotation_speed(self, state: str) -> float:
         """Rotation speed whose azimuth the harmonics of ``state`` follow in trim (rad/s):
         its rotor's, or the reference speed for every other body."""
-        for name in self.tree.order:
-            body = self.bodies[name]
-            if state in body.state_names and getattr(body, "model", None) is not None \
-                    and body.model.rotation_speed > 0.0:
+        for body in self.rotors():
+            if state in body.state_names and body.model.rotation_speed > 0.0:
                 return float(body.model.rotation_speed)
         return self.rotation_speed
 
@@ -286,9 +293,9 @@ class Aircraft:
         """The ``psi`` input at time ``t`` (s): ``Omega_k t`` for every clock, rad."""
         return self.clock_speeds * t if self.clock_speeds.size else np.zeros(1)
 
-    def rotors(self) -> list:
+    def rotors(self) -> list[RotorBody]:
         """The rotor bodies, in tree order."""
-        return [b for n in self.tree.order if hasattr(b := self.bodies[n], "model")]
+        return [b for n in self.tree.order if isinstance(b := self.bodies[n], RotorBody)]
 
     def mass_properties(self) -> tuple[float, np.ndarray, np.ndarray]:
         """Total mass (kg), CG position (m, body axes) and inertia about the origin (kg m^2)

@@ -47,7 +47,7 @@ def _condition(aircraft, speed_kt: float, climb_deg: float, turn_rate_deg_s: flo
 
 
 def _check_nacelles(aircraft, nacelle_deg: dict | None) -> None:
-    known = [n for n, b in aircraft.bodies.items() if getattr(b, "hinge_state", None)]
+    known = [n for n, b in aircraft.bodies.items() if b.hinge_state is not None]
     for name in nacelle_deg or {}:
         if name not in known:
             raise ConfigError(f"no nacelle {name!r} to set (nacelles: "
@@ -127,10 +127,9 @@ def modes_command(model_path, speed_kt: float = 0.0) -> pd.DataFrame:
     aircraft = load_aircraft(model_path)
     rows = []
     for body in aircraft.bodies.values():
-        modes = getattr(body, "modes", None)
-        if modes is None or not hasattr(modes, "frequencies"):
+        if body.modes is None:
             continue
-        for label, freq in zip(body.mode_labels, modes.frequencies):
+        for label, freq in zip(body.mode_labels, body.modes.frequencies):
             rows.append({"source": f"in-vacuo {body.name}", "name": label,
                          "frequency_rad_s": float(freq), "frequency_hz": float(freq) / (2 * np.pi),
                          "damping": 0.0})

@@ -59,7 +59,14 @@ class RotorModel(Protocol):
         ``{coordinate: [displacement state of blade 1, ..., blade N]}`` for the multi-blade
         transform (the rates are found through ``second_order``), empty for none.
     inflow_states : tuple of str
-        States that belong to the inflow group of Eqn. 2.144.
+        States that belong to the inflow group of Eqn. 2.144; a model with inflow states also
+        has ``radius`` and ``inflow_velocity(states, radius_ratio, cos_psi, sin_psi)`` (the
+        induced velocity down the shaft, for a wing in the rotor's wake).
+    trim_harmonics : int
+        Cosine/sine harmonics per blade coordinate in trim (Eqn. 3.49).
+    mirror_signs : dict
+        Local state name -> +1 or -1 relating it to the mirror image's state (Eqn. 3.70), or
+        None for a blade mode that has no mirror image.
     """
 
     state_names: tuple[str, ...]
@@ -70,6 +77,14 @@ class RotorModel(Protocol):
     direction: int
     blade_states: dict
     inflow_states: tuple[str, ...]
+    trim_harmonics: int
+    mirror_signs: dict
+
+    def trim_initial(self) -> dict:
+        """Starting values of the model's trim unknowns, local names."""
+
+    def check_mirror_image(self, left: "RotorModel", location: str) -> None:
+        """Raise ModelError unless this rotor can be the mirror image of ``left``."""
 
     def hub_loads(self, hub: FrameMotion, states: dict, rates: dict, actuators: dict, psi,
                   environment: dict) -> tuple[Any, Any, list]:
@@ -93,6 +108,9 @@ class PointForceRotor:
     second_order: tuple[tuple[str, str], ...] = ()
     blade_states: dict = {}
     inflow_states: tuple[str, ...] = ()
+    #: No blade coordinates, so nothing to trim in harmonics and no mirror signs.
+    trim_harmonics: int = 0
+    mirror_signs: dict = {}
 
     def __init__(self, force=(0.0, 0.0, 0.0), moment=(0.0, 0.0, 0.0), controls=None,
                  n_blades: int = 3, rotation_speed: float = 0.0, direction: int = 1):
@@ -127,6 +145,13 @@ class PointForceRotor:
                    as_integer(data, "n_blades", location, default=3, low=1, high=MAX_BLADES),
                    as_number(data, "rotation_speed", location, default=0.0, low=0.0), direction)
 
+    def trim_initial(self) -> dict:
+        """No trim unknowns of its own."""
+        return {}
+
+    def check_mirror_image(self, left, location: str) -> None:
+        """Any point-force rotor may mirror another (it has no blade states to pair)."""
+
     def hub_loads(self, hub, states, rates, actuators, psi, environment):
         F = ca.SX(ca.DM(self.force))
         M = ca.SX(ca.DM(self.moment))
@@ -154,7 +179,7 @@ class RotorBody(Body):
                                   for a, b in model.second_order)
         self.actuators = tuple(f"{self.name}.{a}" for a in model.actuators)
         self.inflow_state_names = tuple(f"{self.name}.{s}" for s in model.inflow_states)
-        self.trim_harmonics = int(getattr(model, "trim_harmonics", 0))
+        self.trim_harmonics = int(model.trim_harmonics)
         self.mirror_of = as_text(spec.data, "mirror_of", spec.location, default=None)
         self.phase = as_number(spec.data, "phase", spec.location, default=0.0)
         self.clock = 0
@@ -166,13 +191,12 @@ class RotorBody(Body):
 
     @property
     def mirror_signs(self) -> dict:
-        """Local state -> sign against the mirror image (+1 when the model gives none)."""
-        return dict(getattr(self.model, "mirror_signs", {}) or {})
+        """Local state -> sign against the mirror image (the model's, Eqn. 3.70)."""
+        return dict(self.model.mirror_signs)
 
     def trim_initial(self) -> dict:
         """Starting values of the model's trim unknowns, aircraft names."""
-        start = getattr(self.model, "trim_initial", None)
-        return {f"{self.name}.{k}": v for k, v in (start() if start else {}).items()}
+        return {f"{self.name}.{k}": v for k, v in self.model.trim_initial().items()}
 
     def loads(self, ctx, motion, child_loads):
         states = {s: ctx.state(f"{self.name}.{s}") for s in self.local_states}

@@ -31,6 +31,7 @@ from typing import Sequence
 import casadi as ca
 import numpy as np
 
+from workbench.aircraft.hub import RotorBody
 from workbench.aircraft.mbc import mbc_coordinate_names, mbc_matrices
 from workbench.errors import ModelError
 from workbench.lti.linear_model import LinearModel
@@ -115,7 +116,7 @@ def mbc_transform(aircraft, psi: float) -> tuple[np.ndarray, np.ndarray, list[st
     names = list(states)
     for rotor in aircraft.rotors():
         model = rotor.model
-        blade_states = getattr(model, "blade_states", {}) or {}
+        blade_states = model.blade_states
         if not blade_states:
             continue
         nb, omega = int(model.n_blades), float(model.rotation_speed)
@@ -151,16 +152,17 @@ def mirror_pairs(aircraft) -> list[tuple[str, str, str, float]]:
     pairs = []
     names = set(aircraft.states)
     for body in aircraft.bodies.values():
-        partner = getattr(body, "mirror_of", None)
+        partner = body.mirror_of
         if not partner or partner not in aircraft.bodies:
             continue
         right, left = body.name, partner
-        signs = getattr(body, "mirror_signs", {}) or {}
-        model, other_model = getattr(body, "model", None), getattr(
-            aircraft.bodies[left], "model", None)
-        if getattr(model, "blade_states", None):
-            from workbench.aircraft.rotor_adapter import mirror_sign_check
-            mirror_sign_check(model, other_model, body.spec.location)
+        signs = body.mirror_signs
+        if isinstance(body, RotorBody):
+            other = aircraft.bodies[left]
+            if not isinstance(other, RotorBody):
+                raise ModelError(f"rotor {right!r} names {left!r} as its mirror image, which is "
+                                 f"not a rotor", body.spec.location)
+            body.model.check_mirror_image(other.model, body.spec.location)
         for s in body.state_names:
             if not s.startswith(right + "."):
                 continue

@@ -19,7 +19,7 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
-from workbench.aircraft.rigid_body import _mass_data, rigid_inertial_loads
+from workbench.aircraft.rigid_body import mass_data, rigid_inertial_loads
 from workbench.aircraft.tree import Body, BodySpec, axis_of, child_sum, elementary_rotation
 from workbench.config import as_number, as_text, where
 from workbench.errors import ConfigError
@@ -41,7 +41,7 @@ class Nacelle(Body):
             if key not in _FIELDS:
                 raise ConfigError(f"unknown field {key!r} for a nacelle (allowed: "
                                   f"{', '.join(_FIELDS)})", where(spec.data, key, spec.location))
-        self.mass, self.inertia, self.cg = _mass_data(spec, spec.location)
+        self.mass, self.inertia, self.cg = mass_data(spec, spec.location)
         self.axis = axis_of(spec.data.get("hinge_axis", 1), where(spec.data, "hinge_axis", spec.location))
         self.trim_angle = np.deg2rad(as_number(spec.data, "trim_angle_deg", spec.location, default=0.0))
         self.mirror_of = as_text(spec.data, "mirror_of", spec.location, default=None)

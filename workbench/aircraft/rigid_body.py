@@ -78,8 +78,29 @@ def climb_rate(u, v, w, phi, theta):
 _INERTIA = ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
 
 
-def _mass_data(spec: BodySpec, where_default: str) -> tuple[float, np.ndarray, np.ndarray]:
-    """Mass (>= 0), inertia tensor (moments >= 0, positive semi-definite) and CG of a body."""
+def mass_data(spec: BodySpec, where_default: str) -> tuple[float, np.ndarray, np.ndarray]:
+    """Mass, inertia tensor and CG of a rigid body from its ``mass``, ``inertia`` and ``cg`` fields.
+
+    Parameters
+    ----------
+    spec : BodySpec
+        The body; ``data`` holds ``mass`` (kg, >= 0), ``inertia`` ({Ixx, Iyy, Izz} >= 0 and
+        products, kg m^2, about the CG) and ``cg`` (m, own frame).
+    where_default : str
+        Location for messages about missing fields.
+
+    Returns
+    -------
+    mass : float
+    inertia : ndarray, shape (3, 3)
+        Positive semi-definite (checked).
+    cg : ndarray, shape (3,)
+
+    Raises
+    ------
+    ConfigError
+        A negative mass or moment, an unknown inertia field, an indefinite tensor (located).
+    """
     data = spec.data
     mass = as_number(data, "mass", where_default, default=0.0, low=0.0)
     at = where(data, "inertia", where_default)
@@ -111,7 +132,7 @@ class Fuselage(Body):
 
     def __init__(self, spec: BodySpec, aero=None):
         super().__init__(spec)
-        self.mass, self.inertia, cg = _mass_data(spec, spec.location)
+        self.mass, self.inertia, cg = mass_data(spec, spec.location)
         if np.any(cg != 0.0):
             raise ConfigError("the fuselage origin is the aircraft CG (Sec. 2.1.2); give "
                               "cg: [0, 0, 0] and place the other bodies relative to it",
@@ -163,7 +184,7 @@ class RigidMass(Body):
 
     def __init__(self, spec: BodySpec):
         super().__init__(spec)
-        self.mass, self.inertia, self.cg = _mass_data(spec, spec.location)
+        self.mass, self.inertia, self.cg = mass_data(spec, spec.location)
 
     def loads(self, ctx, motion, child_loads):
         F, M = child_sum(child_loads)

@@ -126,6 +126,24 @@ class RotorAdapter:
                 signs[f"{c}_{b}"] = signs[f"{c}_dot_{b}"] = value
         return signs
 
+    def check_mirror_image(self, left, location: str) -> None:
+        """Check this rotor can be the mirror image of ``left`` (opposite directions, same
+        blades, every blade mode mirror symmetric).
+
+        Raises
+        ------
+        ModelError
+            Same rotation direction, different blades, or a blade mode without a mirror sign.
+        """
+        if self.direction == left.direction:
+            raise ModelError("mirror-image rotors turn in opposite directions", location)
+        if self.n_blades != left.n_blades or tuple(self.blade_states) != tuple(left.blade_states):
+            raise ModelError("mirror-image rotors need the same blades", location)
+        if any(v is None for v in self.mirror_signs.values()):
+            raise ModelError("a blade mode of the rotor is not mirror symmetric (flap-lag "
+                             "coupled); the symmetric/antisymmetric transform needs pure modes",
+                             location)
+
     def trim_initial(self) -> dict:
         """Starting values of trim unknowns (local names): the momentum-theory inflow."""
         return {"lambda_0": math.sqrt(self.initial_thrust_coefficient / 2.0)}
@@ -242,19 +260,3 @@ def rotor_model_from_mapping(model: Any, spec, environment: dict | None = None) 
         raise ConfigError(exc.message, location) from None
 
 
-def mirror_sign_check(right: RotorAdapter, left: RotorAdapter, location: str) -> None:
-    """Check two rotors declared as mirror images can be (opposite directions, same blades).
-
-    Raises
-    ------
-    ModelError
-        Same rotation direction, different blade counts, or a blade mode without a mirror sign.
-    """
-    if right.direction == left.direction:
-        raise ModelError("mirror-image rotors turn in opposite directions", location)
-    if right.n_blades != left.n_blades or right.coordinates != left.coordinates:
-        raise ModelError("mirror-image rotors need the same blades", location)
-    if any(v is None for v in right.mirror_signs.values()):
-        raise ModelError("a blade mode of the rotor is not mirror symmetric (flap-lag "
-                         "coupled); the symmetric/antisymmetric transform needs pure modes",
-                         location)

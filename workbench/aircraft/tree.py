@@ -340,6 +340,10 @@ class Body:
     ``d(displacement)/dt - rate = 0`` the assembly adds), :attr:`actuators` (names of the
     controls it reads, after the pilot mixing) and :attr:`plant_inputs` (inputs it exposes
     directly, e.g. a nacelle torque).
+
+    The optional capabilities below have defaults that mean "the body has none"; the
+    assembly, trim and linearization read them from every body without asking which kind
+    it is, and a subclass overrides the ones it has.
     """
 
     state_names: tuple[str, ...] = ()
@@ -348,10 +352,44 @@ class Body:
     plant_inputs: tuple[str, ...] = ()
     #: State group of the body for Eqn. 2.147 ordering: "rigid", "inflow" or "structure".
     group: str = "structure"
+    #: Its states that belong to the inflow group of Eqn. 2.144 (a rotor's Pitt-Peters states).
+    inflow_state_names: tuple[str, ...] = ()
+    #: Plant inputs that are trim unknowns (a nacelle's hinge torque, Eqn. 3.58).
+    trim_inputs: tuple[str, ...] = ()
+    #: Cosine/sine harmonics per modal displacement in trim (Eqn. 3.49); 0 makes each
+    #: displacement a trim constant (wings, Sec. 3.4.2).
+    trim_harmonics: int = 0
+    #: Displacement state that a trim holds at a given value instead of solving for it (a
+    #: nacelle's hinge angle, Eqns. 3.59-3.62), or None.
+    hinge_state: str | None = None
+    #: Value of :attr:`hinge_state` in a trim whose condition does not set it, rad.
+    trim_angle: float = 0.0
+    #: Name of the mirror-image partner (the right body names the left one) for the
+    #: symmetric/antisymmetric transform of Eqn. 3.70, or None.
+    mirror_of: str | None = None
+    #: In-vacuo structural modes of a flexible body (a
+    #: :class:`~workbench.aircraft.beam.BeamModes`), None for a rigid one.
+    modes: Any = None
+    #: Names of the modal coordinates, one per mode of :attr:`modes`.
+    mode_labels: tuple[str, ...] = ()
 
     def __init__(self, spec: BodySpec):
         self.spec = spec
         self.name = spec.name
+
+    @property
+    def mirror_signs(self) -> dict:
+        """Local state name -> sign relating it to the mirror image's state (``x_right = sign
+        x_left`` in a symmetric motion, Eqn. 3.70); a state not listed has sign +1."""
+        return {}
+
+    def attach(self, children: list[BodySpec]) -> None:
+        """Learn the bodies attached to this one (called once by the assembly before any
+        state is read; a wing places its load stations there). Default: nothing to do."""
+
+    def trim_initial(self) -> dict:
+        """Starting values of the body's trim unknowns by aircraft name (default none)."""
+        return {}
 
     def joint(self, ctx) -> Any:
         """Extra rotation of the body's own frame after the connection (a hinge), 3x3."""

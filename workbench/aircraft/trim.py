@@ -198,7 +198,7 @@ class TrimProblem:
         trim_inputs: list[str] = []
         for body in (ac.bodies[n] for n in ac.tree.order):
             fixed.update(body_fixed(body, condition))
-            trim_inputs += list(getattr(body, "trim_inputs", ()))
+            trim_inputs += list(body.trim_inputs)
         velocities = set(ac.velocity_of.values())
         harmonics: dict[str, int] = {}
         constants: list[str] = []
@@ -206,7 +206,7 @@ class TrimProblem:
             if s in velocities or s in fixed:
                 continue
             if s in ac.velocity_of:
-                nh = int(getattr(ac.bodies[_owner(ac, s)], "trim_harmonics", 0))
+                nh = int(ac.bodies[_owner(ac, s)].trim_harmonics)
                 harmonics[s] = nh if omega > 0.0 else 0
             else:
                 constants.append(s)
@@ -245,7 +245,7 @@ class TrimProblem:
         for body in ac.rotors():
             model = body.model
             nb = int(model.n_blades)
-            blade_states = getattr(model, "blade_states", {}) or {}
+            blade_states = model.blade_states
             if nb < 2 or not blade_states:
                 continue
             local = [f"{body.name}.{d}" for dlist in blade_states.values() for d in dlist]
@@ -283,8 +283,7 @@ class TrimProblem:
         """
         ac, n_psi = self.aircraft, len(self.psi)
         identity = [np.arange(len(ac.states))]
-        bladed = [b for b in ac.rotors() if int(b.model.n_blades) > 1
-                  and (getattr(b.model, "blade_states", {}) or {})]
+        bladed = [b for b in ac.rotors() if int(b.model.n_blades) > 1 and b.model.blade_states]
         if not bladed or any(b.name not in self.blade_one for b in bladed):
             return identity
         group = int(np.gcd.reduce([int(b.model.n_blades) for b in bladed]))
@@ -630,10 +629,9 @@ def _equivariant(aircraft, perm: np.ndarray, shifts: dict, rows: np.ndarray, rng
 
 def body_fixed(body, condition: TrimCondition) -> dict:
     """Displacement states a body holds at a trim condition (nacelle angles), rad."""
-    hinge = getattr(body, "hinge_state", None)
-    if hinge is None:
+    if body.hinge_state is None:
         return {}
-    return {hinge: float(condition.nacelle_angles.get(body.name, body.trim_angle))}
+    return {body.hinge_state: float(condition.nacelle_angles.get(body.name, body.trim_angle))}
 
 
 def _owner(ac, state: str) -> str:
@@ -694,7 +692,7 @@ def trim(aircraft, condition: TrimCondition | None = None, initial: dict | None 
     y = np.zeros(len(problem.names))
     start = {}
     for body in aircraft.bodies.values():
-        start.update(body.trim_initial() if hasattr(body, "trim_initial") else {})
+        start.update(body.trim_initial())
     start.update(initial or {})
     for k, v in start.items():
         if k in problem.names:
@@ -805,7 +803,7 @@ def _check_limits(aircraft, unknowns: dict, condition: TrimCondition) -> None:
             raise TrimError(f"trim needs blade pitch {actuator} = {np.rad2deg(pitch):.4g} deg ({sticks}) "
                             f"at {_condition_text(condition)}: beyond +-90 deg no rotor trims; check the "
                             f"masses, the rotor data and the gearing", f"{aircraft.source}: field controls.mixing")
-    limits = getattr(aircraft, "control_limits", {}) or {}
+    limits = aircraft.control_limits
     if aircraft.units.get("stick", "in") == "in":
         for name in mixing.pilot_inputs:
             if name in unknowns and name not in limits and not abs(unknowns[name]) <= MAX_STICK_TRAVEL_IN:

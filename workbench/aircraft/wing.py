@@ -52,6 +52,7 @@ from workbench.aircraft.airfoil import Airfoil, airfoil_from_mapping, load_airfo
 from workbench.aircraft.beam import (GAUSS_POINTS, GAUSS_WEIGHTS, Beam, ModalBeam, hermite,
                                      torsion_shape)
 from workbench.aircraft.beam_data import BEAM_LENGTH_RANGE, BeamData, LumpedMass, beam_data_from_mapping
+from workbench.aircraft.hub import RotorBody
 from workbench.aircraft.rotor import MAX_HARMONICS
 from workbench.aircraft.tree import Body, BodySpec, cross, rotation_matrix
 from workbench.config import as_integer, as_mapping, as_number, as_text, as_vector, check_keys, where
@@ -382,7 +383,7 @@ class Wing(Body):
         ac = ctx.aircraft
         name = self.wake["rotor"]
         rotor = ac.bodies.get(name)
-        if rotor is None or not hasattr(getattr(rotor, "model", None), "inflow_velocity"):
+        if not isinstance(rotor, RotorBody) or not rotor.model.inflow_states:
             raise ConfigError(f"aero.wake.rotor {name!r} of wing {self.name!r} is not a "
                               f"blade-element rotor", self.spec.location)
         hub = ac.motions[name]
