@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from workbench.aircraft.aircraft_data import load_aircraft
-from workbench.aircraft.linearize import jacobian_function, linearize
+from workbench.aircraft.linearize import linearize
 from workbench.aircraft.trim import TrimCondition, trim
 
 MODEL = Path(__file__).parents[2] / "models" / "examples" / "tiltrotor_point_force.yaml"
@@ -73,7 +73,7 @@ def test_wing_tip_acceleration_is_rigid_body_kinematics_of_the_tip(tiltrotor):
     x = np.zeros(n)
     p = 0.5
     x[ac.states.index("p")] = p
-    _, _, _, Cp, C, _ = (np.array(M) for M in jacobian_function(ac)(np.zeros(n), x,
+    _, _, _, Cp, C, _ = (np.array(M) for M in ac.jacobians.linearization(np.zeros(n), x,
                                                                    np.zeros(m), 0.0))
     row = {axis: ac.outputs.index(f"a_{axis}_wingtip_right") for axis in "xyz"}
     left = ac.outputs.index("a_z_wingtip_left")

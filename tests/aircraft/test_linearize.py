@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from workbench.aircraft.aircraft_data import load_aircraft
-from workbench.aircraft.linearize import (OperatingPoint, finite_difference_jacobians,
-                                          jacobian_function, linearize)
+from workbench.aircraft.jacobians import central_difference_jacobians
+from workbench.aircraft.linearize import OperatingPoint, linearize
 
 MODEL = Path(__file__).parents[2] / "models" / "examples" / "tiltrotor_point_force.yaml"
 
@@ -24,8 +24,8 @@ def test_exact_jacobians_match_central_differences(tiltrotor):
     x[ac.states.index("u")], x[ac.states.index("w")] = 35.0, 3.0  # airflow on the wings
     xdot = 0.1 * rng.standard_normal(n)
     u = 0.3 * rng.standard_normal(m)
-    exact = [np.array(M) for M in jacobian_function(ac)(xdot, x, u, 0.3)]
-    fd = finite_difference_jacobians(ac, xdot, x, u, 0.3, step=1e-5)
+    exact = [np.array(M) for M in ac.jacobians.linearization(xdot, x, u, 0.3)]
+    fd = central_difference_jacobians(ac, xdot, x, u, 0.3, step=1e-5)
     checked = 0
     for name, A, B in zip(("E", "F", "G", "C'", "C", "D"), exact, fd):
         big = np.abs(A) > 1e-8

@@ -11,7 +11,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from workbench.aircraft.aircraft_data import load_aircraft
-from workbench.aircraft.linearize import jacobian_function, linearize
+from workbench.aircraft.linearize import linearize
 from workbench.aircraft.trim import TrimCondition, trim
 
 MODEL = Path(__file__).parents[2] / "models" / "examples" / "tiltrotor_point_force.yaml"
@@ -67,7 +67,7 @@ def _climbing_point(aircraft):
 def test_climb_rate_jacobian_matches_finite_differences_and_the_closed_form(tiltrotor):
     x0 = _climbing_point(tiltrotor)
     n, m = len(tiltrotor.states), len(tiltrotor.inputs)
-    _, _, _, Cp, C, D = (np.array(M) for M in jacobian_function(tiltrotor)(
+    _, _, _, Cp, C, D = (np.array(M) for M in tiltrotor.jacobians.linearization(
         np.zeros(n), x0, np.zeros(m), 0.0))
     k = tiltrotor.outputs.index("hdot")
     h = 1e-6

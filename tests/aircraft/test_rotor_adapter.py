@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from workbench.aircraft.aircraft_data import load_aircraft
-from workbench.aircraft.linearize import finite_difference_jacobians, jacobian_function, linearize
+from workbench.aircraft.jacobians import central_difference_jacobians
+from workbench.aircraft.linearize import linearize
 from workbench.aircraft.rotor import load_rotor
 from workbench.aircraft.trim import TrimCondition, trim
 
@@ -51,9 +52,9 @@ def test_exact_jacobians_with_rotors_match_central_differences(rigid):
     aircraft, result = rigid
     point = result.point
     j = 5
-    exact = [np.array(M) for M in jacobian_function(aircraft)(point.xdot[j], point.x[j],
+    exact = [np.array(M) for M in aircraft.jacobians.linearization(point.xdot[j], point.x[j],
                                                               point.u, point.psi[j])]
-    fd = finite_difference_jacobians(aircraft, point.xdot[j], point.x[j], point.u,
+    fd = central_difference_jacobians(aircraft, point.xdot[j], point.x[j], point.u,
                                      point.psi[j], step=1e-4)
     for name, A, B in zip(("E", "F", "G", "C'", "C", "D"), exact, fd):
         big = np.abs(A) > 1e-8

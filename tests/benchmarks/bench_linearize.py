@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from workbench.aircraft.aircraft_data import load_aircraft
-from workbench.aircraft.linearize import finite_difference_jacobians, jacobian_function
+from workbench.aircraft.jacobians import central_difference_jacobians
 
 MODEL = Path(__file__).parents[2] / "models" / "examples" / "tiltrotor_point_force.yaml"
 
@@ -21,7 +21,7 @@ def main(repeats: int = 5) -> None:
     x = 0.05 * rng.standard_normal(n)
     x[0] = 35.0
     xdot, u = np.zeros(n), np.zeros(m)
-    jac = jacobian_function(ac)
+    jac = ac.jacobians.linearization
     jac(xdot, x, u, 0.0)  # build once, outside the timing
     t0 = time.perf_counter()
     for _ in range(repeats):
@@ -29,7 +29,7 @@ def main(repeats: int = 5) -> None:
     exact = (time.perf_counter() - t0) / repeats
     t0 = time.perf_counter()
     for _ in range(repeats):
-        finite_difference_jacobians(ac, xdot, x, u, 0.0)
+        central_difference_jacobians(ac, xdot, x, u, 0.0)
     fd = (time.perf_counter() - t0) / repeats
     print(f"states {n}, inputs {m}, outputs {len(ac.outputs)}")
     print(f"exact AD jacobians : {exact * 1e3:8.2f} ms per azimuth")

@@ -37,7 +37,7 @@ KNOT = 1.6878098571011957
 def run(repeat: int) -> None:
     from test_lctr2_support import lctr2
     from test_trim import point_difference
-    from workbench.aircraft.trim import TrimCondition, _residual_jacobian, trim
+    from workbench.aircraft.trim import TrimCondition, trim
 
     cases = [("LCTR2 hover, 59 states", (3, False), 0.0),
              ("LCTR2 hover, 63 states", (3, True), 0.0),
@@ -49,7 +49,7 @@ def run(repeat: int) -> None:
         aircraft = lctr2(*variant)
         assembled = time.perf_counter() - t0
         t0 = time.perf_counter()
-        _residual_jacobian(aircraft)
+        aircraft.jacobians.residual_derivatives
         jacobian = time.perf_counter() - t0
         condition = TrimCondition(speed=speed_kt * KNOT)
         times = {"all": [], "one": []}

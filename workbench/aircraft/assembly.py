@@ -22,6 +22,7 @@ import casadi as ca
 import numpy as np
 
 from workbench.aircraft.hub import RotorBody
+from workbench.aircraft.jacobians import Jacobians
 from workbench.aircraft.rigid_body import RIGID_STATES, Fuselage
 from workbench.aircraft.tree import Body, BodyTree, FrameMotion, propagate, transfer_loads
 from workbench.errors import ModelError, SignalError
@@ -282,6 +283,8 @@ class Aircraft:
         self.output_expr = ca.vertcat(*[e for _, e in outputs])
         self.output = ca.Function("output", [self.xdot, self.x, self.u, self.psi],
                                   [self.output_expr], ["xdot", "x", "u", "psi"], ["y"])
+        self.jacobians = Jacobians(self.xdot, self.x, self.u, self.psi, self.residual_expr,
+                                   self.output_expr, self.residual)
 
     # -------------------------------------------------------------------- facts
     @property

@@ -4,7 +4,8 @@ Reading of the reference equations
 ----------------------------------
 * Eqns. 3.87-3.91: ``E(psi) = df/dxdot``, ``F(psi) = -df/dx``, ``G(psi) = -df/du`` at the trim
   point, so that ``E dxdot = F dx + G du`` and ``A = E^-1 F``, ``B = E^-1 G``. The dissertation
-  takes them by central differences; here they are CasADi Jacobians of the same residual.
+  takes them by central differences; here they are CasADi Jacobians of the same residual
+  (:class:`workbench.aircraft.jacobians.Jacobians`, the model's ``jacobians``).
 * Sec. 3.6.2: ``C'(psi) = dy/dxdot``, ``C(psi) = dy/dx``, ``D(psi) = dy/du``.
 * Eqns. 3.71-3.80 and 3.94-3.96 (multi-blade coordinates): ``x_R = T(psi) x_F``, so
   ``E (T x_F' + T' x_F) = F T x_F + G u`` and, at each azimuth,
@@ -28,54 +29,12 @@ import time
 from dataclasses import dataclass
 from typing import Sequence
 
-import casadi as ca
 import numpy as np
 
 from workbench.aircraft.hub import RotorBody
 from workbench.aircraft.mbc import mbc_coordinate_names, mbc_matrices
 from workbench.errors import ModelError
 from workbench.lti.linear_model import LinearModel
-
-
-def jacobian_function(aircraft) -> ca.Function:
-    """``(xdot, x, u, psi) -> (E, F, G, Cp, C, D)`` by exact AD (cached on the aircraft)."""
-    cached = getattr(aircraft, "_jacobian_function", None)
-    if cached is not None:
-        return cached
-    f, y = aircraft.residual_expr, aircraft.output_expr
-    xd, x, u = aircraft.xdot, aircraft.x, aircraft.u
-    fn = ca.Function("linearization", [xd, x, u, aircraft.psi],
-                     [ca.jacobian(f, xd), -ca.jacobian(f, x), -ca.jacobian(f, u),
-                      ca.jacobian(y, xd), ca.jacobian(y, x), ca.jacobian(y, u)],
-                     ["xdot", "x", "u", "psi"], ["E", "F", "G", "Cp", "C", "D"])
-    aircraft._jacobian_function = fn
-    return fn
-
-
-def finite_difference_jacobians(aircraft, xdot, x, u, psi, step: float = 1e-6):
-    """The same six matrices by central differences of the residual (Sec. 3.6's method).
-
-    Used to verify the exact Jacobians and, in the benchmark, as the reference cost.
-    """
-    f, y = aircraft.residual, aircraft.output
-
-    def central(vector_index):
-        base = [np.asarray(xdot, float), np.asarray(x, float), np.asarray(u, float)]
-        n = base[vector_index].size
-        Jf = np.zeros((len(aircraft.states), n))
-        Jy = np.zeros((len(aircraft.outputs), n))
-        for j in range(n):
-            h = step * max(1.0, abs(base[vector_index][j]))
-            plus = [b.copy() for b in base]
-            minus = [b.copy() for b in base]
-            plus[vector_index][j] += h
-            minus[vector_index][j] -= h
-            Jf[:, j] = (np.array(f(*plus, psi)).ravel() - np.array(f(*minus, psi)).ravel()) / (2 * h)
-            Jy[:, j] = (np.array(y(*plus, psi)).ravel() - np.array(y(*minus, psi)).ravel()) / (2 * h)
-        return Jf, Jy
-
-    (Ef, Cp), (Fx, Cx), (Gu, Du) = central(0), central(1), central(2)
-    return Ef, -Fx, -Gu, Cp, Cx, Du
 
 
 @dataclass(frozen=True)
@@ -233,7 +192,7 @@ def linearize(aircraft, point: OperatingPoint, mbc: bool = True, symmetric: bool
         A singular mass matrix ``E`` at some azimuth.
     """
     started = time.perf_counter()
-    jac = jacobian_function(aircraft)
+    jac = aircraft.jacobians.linearization
     As, Bs, Cs, Ds = [], [], [], []
     fixed_names = list(aircraft.states)
     for j, psi in enumerate(point.psi):

@@ -72,7 +72,7 @@ import scipy.optimize
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_bipartite_matching
 
-from workbench.aircraft.linearize import OperatingPoint, jacobian_function
+from workbench.aircraft.linearize import OperatingPoint
 from workbench.aircraft.rigid_body import RIGID_STATES
 from workbench.errors import TrimError
 
@@ -408,7 +408,7 @@ class TrimProblem:
 
     def _residual_at(self, n_azimuths: int) -> ca.Function:
         if n_azimuths not in self._jacobian_maps:
-            self._jacobian_maps[n_azimuths] = _residual_jacobian(self.aircraft).map(n_azimuths)
+            self._jacobian_maps[n_azimuths] = self.aircraft.jacobians.residual_derivatives.map(n_azimuths)
         return self._jacobian_maps[n_azimuths]
 
     def _structure(self) -> np.ndarray:
@@ -419,7 +419,7 @@ class TrimProblem:
         dRdy, dRdf = pattern(eq.sparsity_out(1)), pattern(eq.sparsity_out(2))
         maps = self._maps
         dX, dXD, du = (pattern(maps.sparsity_out(k)) for k in (3, 4, 5))
-        jac = _residual_jacobian(self.aircraft)
+        jac = self.aircraft.jacobians.residual_derivatives
         f_xd, f_x, f_u = (pattern(jac.sparsity_out(k)) for k in (1, 2, 3))
         total = dRdy.copy()
         for j in range(n_psi):
@@ -549,29 +549,11 @@ class TrimProblem:
                               u.ravel(), self.condition.describe())
 
 
-def _residual_jacobian(aircraft) -> ca.Function:
-    """``(xdot, x, u, psi) -> (f, df/dxdot, df/dx, df/du)``, built once per aircraft.
-
-    The derivatives are those of :func:`workbench.aircraft.linearize.jacobian_function`
-    (cached on the aircraft), so the linearization after a trim does not build the residual's
-    Jacobian again.
-    """
-    cached = getattr(aircraft, "_trim_jacobian", None)
-    if cached is None:
-        lin = jacobian_function(aircraft)
-        args = [ca.MX.sym(name, lin.size1_in(k), lin.size2_in(k))
-                for k, name in enumerate(("xdot", "x", "u", "psi"))]
-        E, F, G = lin(*args)[:3]
-        cached = ca.Function("trim_jacobian", args, [aircraft.residual(*args), E, -F, -G])
-        aircraft._trim_jacobian = cached
-    return cached
-
-
 def _mass(aircraft) -> float:
     """Total mass (kg) from the trim's residual Jacobian at rest (``df/dxdot``, row and column
     u), the formula of :meth:`Aircraft.mass_properties` without a second Jacobian."""
     n, m = len(aircraft.states), len(aircraft.inputs)
-    E = _residual_jacobian(aircraft)(np.zeros(n), np.zeros(n), np.zeros(m),
+    E = aircraft.jacobians.residual_derivatives(np.zeros(n), np.zeros(n), np.zeros(m),
                                      np.zeros(aircraft.psi.numel()))[1]
     return float(E[0, 0])
 
