@@ -8,7 +8,8 @@ import pytest
 
 from workbench.aircraft.airfoil import (analytic_airfoil, load_airfoil_csv, load_airfoil_file,
                                        table_airfoil)
-from workbench.aircraft.rotor import load_rotor, rotor_command
+from workbench.aircraft.rotor import load_rotor
+from workbench.cli.rotor import rotor_command
 from workbench.errors import ConfigError
 
 MODELS = __import__("pathlib").Path(__file__).resolve().parents[2] / "models" / "rotors"

@@ -9,7 +9,8 @@ import scipy.optimize
 
 from workbench.aircraft.airfoil import analytic_airfoil
 from workbench.aircraft.beam import uniform_beam
-from workbench.aircraft.rotor import Rotor, RotorData, uniform_stations
+from workbench.aircraft.rotor import Rotor
+from workbench.aircraft.rotor_data import RotorData, uniform_stations
 
 LIFT_SLOPE = 5.73
 RADIUS, CHORD, MASS, OMEGA, RHO = 8.0, 0.5, 10.0, 27.0, 1.225
@@ -30,6 +31,11 @@ def hover_rotor():
     return articulated()
 
 
+def hub_loads(trim):
+    """Mean hub forces and moments of a rotor trim, N and N m (non-rotating shaft axes)."""
+    return np.array([trim.outputs[k] for k in ("F_x", "F_y", "F_z", "M_x", "M_y", "M_z")])
+
+
 def lock_number():
     inertia = MASS * RADIUS**3 / 3.0
     return RHO * LIFT_SLOPE * CHORD * RADIUS**4 / inertia
@@ -48,21 +54,21 @@ def test_hover_thrust_matches_blade_element_momentum(hover_rotor, collective_deg
 
     expected = scipy.optimize.brentq(closed_form, 1e-7, 0.05)
     trim = hover_rotor.trim(collective=theta0)
-    assert trim.thrust_coefficient == pytest.approx(expected, rel=0.01)
+    assert trim.outputs["C_T"] == pytest.approx(expected, rel=0.01)
 
 
 def test_steady_pitt_peters_is_momentum_inflow(hover_rotor):
     trim = hover_rotor.trim(collective=math.radians(10.0))
-    assert trim.inflow[0] == pytest.approx(math.sqrt(trim.thrust_coefficient / 2), abs=1e-6)
-    assert np.max(np.abs(trim.inflow[1:])) < 1e-10
+    assert trim.unknowns["lambda_0"] == pytest.approx(math.sqrt(trim.outputs["C_T"] / 2), abs=1e-6)
+    assert max(abs(trim.unknowns["lambda_s"]), abs(trim.unknowns["lambda_c"])) < 1e-10
 
 
 def test_thrust_target_trim(hover_rotor):
     trim = hover_rotor.trim(thrust_coefficient=0.0025)
-    assert trim.thrust_coefficient == pytest.approx(0.0025, rel=1e-9)
+    assert trim.outputs["C_T"] == pytest.approx(0.0025, rel=1e-9)
     # And the collective found reproduces it when given.
-    again = hover_rotor.trim(collective=trim.controls[0])
-    assert again.thrust_coefficient == pytest.approx(0.0025, rel=1e-8)
+    again = hover_rotor.trim(collective=trim.inputs["theta_0"])
+    assert again.outputs["C_T"] == pytest.approx(0.0025, rel=1e-8)
 
 
 def test_lock_number_coning():
@@ -73,7 +79,7 @@ def test_lock_number_coning():
     for theta0 in (math.radians(8.0), math.radians(12.0)):
         trim = rotor.trim(collective=theta0, inflow=[lam, 0.0, 0.0])
         expected = lock_number() * (theta0 / 8 + TWIST / 10 - lam / 6)
-        assert trim.harmonics[0, 0] == pytest.approx(expected, rel=0.02)
+        assert trim.harmonics("beta_1")[0] == pytest.approx(expected, rel=0.02)
 
 
 @pytest.mark.parametrize("offset", [0.0, 0.05, 0.1])
@@ -101,9 +107,10 @@ def test_forward_flight_flapping_matches_classical_closed_form():
     beta0 = gamma * (theta0 / 8 * (1 + mu**2) + twist / 10 * (1 + 5 * mu**2 / 6) - lam / 6)
     beta1c = -(8 / 3 * mu * theta0 + 2 * mu * twist - 2 * mu * lam) / (1 - mu**2 / 2)
     beta1s = -(4 / 3 * mu * beta0) / (1 + mu**2 / 2)
-    assert trim.harmonics[0, 0] == pytest.approx(beta0, rel=0.05)
-    assert trim.harmonics[0, 1] == pytest.approx(beta1c, rel=0.05)
-    assert trim.harmonics[0, 2] == pytest.approx(beta1s, rel=0.05)
+    beta = trim.harmonics("beta_1")
+    assert beta[0] == pytest.approx(beta0, rel=0.05)
+    assert beta[1] == pytest.approx(beta1c, rel=0.05)
+    assert beta[2] == pytest.approx(beta1s, rel=0.05)
 
 
 def test_clockwise_rotor_mirrors_counter_clockwise():
@@ -115,10 +122,10 @@ def test_clockwise_rotor_mirrors_counter_clockwise():
     cw = articulated(inflow="prescribed", yawed_flow=False, direction=-1)
     kwargs = dict(collective=0.15, hub=ccw.hub_motion(mu=0.2), inflow=[0.04, 0, 0])
     a, b = ccw.trim(**kwargs), cw.trim(**kwargs)
-    np.testing.assert_allclose(b.harmonics, -a.harmonics, atol=1e-10)
+    np.testing.assert_allclose(b.harmonics("beta_1"), -a.harmonics("beta_1"), atol=1e-10)
     mirror = np.array([1, -1, 1, -1, 1, -1])
-    np.testing.assert_allclose(b.hub_loads, mirror * a.hub_loads, rtol=1e-8,
-                               atol=1e-8 * np.max(np.abs(a.hub_loads)))
+    np.testing.assert_allclose(hub_loads(b), mirror * hub_loads(a), rtol=1e-8,
+                               atol=1e-8 * np.max(np.abs(hub_loads(a))))
 
 
 def test_hub_thrust_equals_aerodynamic_thrust_in_hover(hover_rotor):
@@ -126,8 +133,9 @@ def test_hub_thrust_equals_aerodynamic_thrust_in_hover(hover_rotor):
     # aerodynamic thrust (inertial loads average out).
     trim = hover_rotor.trim(collective=math.radians(10.0))
     norm = RHO * math.pi * RADIUS**2 * (OMEGA * RADIUS) ** 2
-    assert -trim.hub_loads[2] == pytest.approx(trim.thrust_coefficient * norm, rel=1e-9)
-    assert np.max(np.abs(trim.hub_loads[[0, 1, 3, 4]])) < 1e-6 * abs(trim.hub_loads[2])
+    loads = hub_loads(trim)
+    assert -loads[2] == pytest.approx(trim.outputs["C_T"] * norm, rel=1e-9)
+    assert np.max(np.abs(loads[[0, 1, 3, 4]])) < 1e-6 * abs(loads[2])
 
 
 def _central_differences(function, args, index, step):
@@ -147,10 +155,12 @@ def test_exact_jacobians_match_central_differences():
     rotor = articulated(n_blades=3)
     trim = rotor.trim(collective=0.15, cyclic=(0.02, -0.03), hub=rotor.hub_motion(mu=0.15))
     psi = 0.7
-    xd, x, u = rotor.operating_point(trim, psi)
+    point = rotor.operating_point(trim, [psi])
+    xd, x, u = point.xdot[0], point.x[0], point.u.copy()
     # Exercise hub motion: angular rates and accelerations.
     u[3 + 3:3 + 12] += np.array([0.05, -0.04, 0.02, 0.3, -0.2, 0.1, 0.01, 0.02, -0.03])
-    exact = [np.array(m) for m in rotor.jacobian_function()(xd, x, u, psi)[:3]]
+    E, F, G = (np.array(m) for m in rotor.jacobians.linearization(xd, x, u, psi)[:3])
+    exact = [E, -F, -G]             # d(residual)/d(xdot, x, u)
     # Rows carry different units (kinematic, modal N m, inflow coefficients): relative to
     # the largest derivative of each residual row.
     row_scale = np.max(np.abs(np.hstack(exact)), axis=1, keepdims=True)

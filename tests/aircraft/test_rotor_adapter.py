@@ -39,13 +39,13 @@ def test_hover_trim_matches_the_isolated_rotor(rigid):
     rotor, _ = load_rotor(ROOT / "rotors" / "tiltrotor_3blade.yaml")
     alone = rotor.trim(collective=collective, hub=rotor.hub_motion(gravity=G), n_harmonics=2)
     # the same inflow and coning from the rotor's own harmonic balance ...
-    assert y["rotor_left.lambda_0"] == pytest.approx(alone.inflow[0], rel=1e-9)
-    assert y["rotor_left.beta_1"] == pytest.approx(alone.harmonics[0, 0], rel=1e-9)
+    assert y["rotor_left.lambda_0"] == pytest.approx(alone.unknowns["lambda_0"], rel=1e-9)
+    assert y["rotor_left.beta_1"] == pytest.approx(alone.unknowns["beta_1"], rel=1e-9)
     # ... the clockwise mirror image flaps the other way along its frame's third axis ...
     assert y["rotor_right.beta_1"] == pytest.approx(-y["rotor_left.beta_1"], rel=1e-12)
     # ... and two hub forces (blade weight included) carry the rest of the aircraft
     rest = 3000.0 + 2 * 650.0
-    assert -2 * alone.hub_loads[2] == pytest.approx(rest * G, rel=1e-9)
+    assert -2 * alone.outputs["F_z"] == pytest.approx(rest * G, rel=1e-9)
 
 
 def test_exact_jacobians_with_rotors_match_central_differences(rigid):

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from workbench.aircraft.commands import trim_command
+from workbench.cli.aircraft import trim_command
 from workbench.design.plant_source import plant_from_section
 from workbench.errors import ConfigError
 
@@ -67,7 +67,7 @@ TILTROTOR = Path(__file__).parents[2] / "models" / "examples" / "tiltrotor_point
 
 def test_nacelle_angles_are_a_trim_condition():
     from workbench.aircraft.aircraft_data import load_aircraft
-    from workbench.aircraft.commands import linearize_command
+    from workbench.cli.aircraft import linearize_command
     from workbench.aircraft.trim import TrimCondition, trim
 
     tilt = {"nacelle_right": 10.0, "nacelle_left": 10.0}

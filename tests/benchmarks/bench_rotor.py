@@ -14,7 +14,8 @@ import numpy as np
 
 from workbench.aircraft.airfoil import analytic_airfoil
 from workbench.aircraft.beam import uniform_beam
-from workbench.aircraft.rotor import Rotor, RotorData, uniform_stations
+from workbench.aircraft.rotor import Rotor
+from workbench.aircraft.rotor_data import RotorData, uniform_stations
 
 
 def articulated():
@@ -52,12 +53,14 @@ def central(rotor, xd, x, u, psi, step=1e-6):
 def main():
     for rotor in (articulated(), hingeless()):
         trim = rotor.trim(collective=math.radians(9.0), hub=rotor.hub_motion(mu=0.2))
-        jac = rotor.jacobian_function()
+        jac = rotor.jacobians.linearization
         azimuths = 2 * math.pi * np.arange(16) / 16
-        points = [rotor.operating_point(trim, psi) for psi in azimuths]
+        orbit = rotor.operating_point(trim, azimuths)
+        points = [(orbit.xdot[j], orbit.x[j], orbit.u) for j in range(len(azimuths))]
         jac(*points[0], 0.0)      # warm up (not counted)
         started = time.perf_counter()
-        exact = [[np.array(m) for m in jac(xd, x, u, psi)[:3]]
+        # E = df/dxdot, F = -df/dx, G = -df/du: signed back to the residual's derivatives
+        exact = [[sign * np.array(m) for sign, m in zip((1, -1, -1), jac(xd, x, u, psi)[:3])]
                  for (xd, x, u), psi in zip(points, azimuths)]
         t_exact = time.perf_counter() - started
         started = time.perf_counter()

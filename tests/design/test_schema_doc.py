@@ -245,9 +245,9 @@ def test_documented_defaults_are_the_loaders():
     assert (free.kind == "free") == _doc("gains.<gain>.free")
     assert tied.ratio == _doc("gains.<gain>.ratio")
 
-    from workbench.aircraft.commands import linearize_command
+    from workbench.aircraft.plant_cache import aircraft_plant
 
-    params = inspect.signature(linearize_command).parameters
+    params = inspect.signature(aircraft_plant).parameters
     for key in ("speed_kt", "climb_deg", "turn_rate_deg_s"):
         assert params[key].default == _doc(f"plant.condition.{key}"), key
 

@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Any
 
 from workbench.aircraft.assembly import Aircraft, Mixing
-from workbench.aircraft.rotor import MAX_GRAVITY
+from workbench.aircraft.rotor_data import MAX_GRAVITY
 from workbench.aircraft.tree import BodySpec, BodyTree, check_name, parse_rotations
 from workbench.config import (YamlMap, as_mapping, as_number, as_text, as_text_list, as_vector,
                               check_keys, load_yaml, require, where)

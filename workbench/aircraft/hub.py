@@ -19,6 +19,7 @@ from typing import Any, Protocol
 import casadi as ca
 import numpy as np
 
+from workbench.aircraft.rotor_data import MAX_BLADES
 from workbench.aircraft.tree import Body, BodySpec, FrameMotion, child_sum
 from workbench.config import as_integer, as_mapping, as_number, as_text, as_vector, check_keys, where
 from workbench.errors import ConfigError
@@ -127,8 +128,6 @@ class PointForceRotor:
     @classmethod
     def from_mapping(cls, data: Any, location: str) -> "PointForceRotor":
         """From the YAML ``model: {type: point_force, force, moment, controls}``."""
-        from workbench.aircraft.rotor import MAX_BLADES
-
         controls = as_mapping(data, "controls", location, default={})
         loads = {}
         for name, entry in controls.items():

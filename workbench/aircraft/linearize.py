@@ -32,7 +32,7 @@ from typing import Sequence
 import numpy as np
 
 from workbench.aircraft.hub import RotorBody
-from workbench.aircraft.mbc import mbc_coordinate_names, mbc_matrices
+from workbench.aircraft.mbc import mbc_coordinate_names, place_blade_transform
 from workbench.errors import ModelError
 from workbench.lti.linear_model import LinearModel
 
@@ -83,10 +83,7 @@ def mbc_transform(aircraft, psi: float) -> tuple[np.ndarray, np.ndarray, list[st
         # rotating order blade-major, as mbc_matrices expects
         disp = [index[f"{rotor.name}.{blade_states[c][b]}"] for b in range(nb) for c in coords]
         vel = [index[aircraft.velocity_of[states[i]]] for i in disp]
-        t, t1, t2 = mbc_matrices(rotor.azimuth(psi), nb, len(coords))
-        D, V = np.ix_(disp, disp), np.ix_(vel, disp)
-        T[D], T[np.ix_(vel, vel)], T[V] = t, t, omega * t1
-        Td[D], Td[np.ix_(vel, vel)], Td[V] = omega * t1, omega * t1, omega**2 * t2
+        place_blade_transform(T, Td, disp, vel, rotor.azimuth(psi), nb, omega)
         fixed = mbc_coordinate_names(coords, nb)
         for k, (i, j) in enumerate(zip(disp, vel)):
             names[i] = f"{rotor.name}.{fixed[k]}"
@@ -162,6 +159,88 @@ def _family(body_name: str) -> str:
     return body_name
 
 
+@dataclass(frozen=True)
+class AzimuthModels:
+    """State-space matrices at each azimuth of an operating point (before averaging).
+
+    Attributes
+    ----------
+    A, B, C, D : ndarray, shape (N_psi, ., .)
+        In the transformed coordinates ``x = T(psi) z`` (Eqns. 3.94-3.101).
+    A_rotating : ndarray, shape (N_psi, n, n) or None
+        ``E^-1 F`` in the model's own coordinates, when asked for.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    A_rotating: np.ndarray | None = None
+
+    def mean(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The constant Fourier terms ``(A, B, C, D)`` (Eqn. 3.92)."""
+        return tuple(np.mean(M, axis=0) for M in (self.A, self.B, self.C, self.D))
+
+    def periodic_residue(self) -> float:
+        """Largest deviation of ``A`` or ``B`` from its azimuth mean (0 for one azimuth)."""
+        return max(float(np.max(np.abs(M - np.mean(Ms, axis=0)))) if len(Ms) > 1 else 0.0
+                   for Ms in (self.A, self.B) for M in Ms)
+
+
+def azimuth_models(linearization, point: OperatingPoint, transform, location: str,
+                   rotating: bool = False) -> AzimuthModels:
+    """Exact linear models at every azimuth of ``point`` in the coordinates ``x = T(psi) z``.
+
+    With ``E, F, G, C', C, D`` of ``linearization`` (a model's
+    :attr:`~workbench.aircraft.jacobians.Jacobians.linearization`) at each azimuth:
+    ``A_z = (E T)^-1 (F T - E T_dot)``, ``B_z = (E T)^-1 G``, ``C_z = C' T A_z + C' T_dot + C T``,
+    ``D_z = C' T B_z + D`` (module docstring). The aircraft and the isolated rotor both
+    linearize through here.
+
+    Parameters
+    ----------
+    linearization : casadi.Function
+        ``(xdot, x, u, psi) -> (E, F, G, C', C, D)``.
+    point : OperatingPoint
+    transform : callable
+        ``psi -> (T, T_dot)`` (identity and zeros for the model's own coordinates).
+    location : str
+        Where the model comes from, for messages.
+    rotating : bool
+        Also keep ``A = E^-1 F`` untransformed.
+
+    Raises
+    ------
+    ModelError
+        A singular mass matrix ``E`` at some azimuth.
+    """
+    As, Bs, Cs, Ds, Rs = [], [], [], [], []
+    for j, psi in enumerate(point.psi):
+        E, F, G, Cp, C, D = (np.array(m) for m in linearization(point.xdot[j], point.x[j],
+                                                                point.u, psi))
+        T, Td = transform(psi)
+        ET = E @ T
+        try:
+            lu = np.linalg.solve(ET, np.hstack([F @ T - E @ Td, G]))
+        except np.linalg.LinAlgError:
+            raise ModelError(f"the mass matrix E is singular at psi = {np.rad2deg(psi):.1f} "
+                             f"deg; some state has no derivative in its equation",
+                             location) from None
+        if np.linalg.cond(ET) > 1e14:
+            raise ModelError(f"the mass matrix E is singular at psi = {np.rad2deg(psi):.1f} deg",
+                             location)
+        n = ET.shape[0]
+        A, B = lu[:, :n], lu[:, n:]
+        As.append(A)
+        Bs.append(B)
+        Cs.append(Cp @ T @ A + Cp @ Td + C @ T)
+        Ds.append(Cp @ T @ B + D)
+        if rotating:
+            Rs.append(np.linalg.solve(E, F))
+    return AzimuthModels(np.array(As), np.array(Bs), np.array(Cs), np.array(Ds),
+                         np.array(Rs) if rotating else None)
+
+
 def linearize(aircraft, point: OperatingPoint, mbc: bool = True, symmetric: bool = True,
               reduce: Sequence[str] | None = None, name: str | None = None) -> LinearModel:
     """The linear time-invariant model about a trim point (Sec. 3.6).
@@ -192,34 +271,17 @@ def linearize(aircraft, point: OperatingPoint, mbc: bool = True, symmetric: bool
         A singular mass matrix ``E`` at some azimuth.
     """
     started = time.perf_counter()
-    jac = aircraft.jacobians.linearization
-    As, Bs, Cs, Ds = [], [], [], []
-    fixed_names = list(aircraft.states)
-    for j, psi in enumerate(point.psi):
-        E, F, G, Cp, C, D = (np.array(m) for m in jac(point.xdot[j], point.x[j], point.u, psi))
-        if mbc:
-            T, Td, fixed_names = mbc_transform(aircraft, psi)
-        else:
-            T, Td = np.eye(len(fixed_names)), np.zeros((len(fixed_names),) * 2)
-        ET = E @ T
-        try:
-            lu = np.linalg.solve(ET, np.hstack([F @ T - E @ Td, G]))
-        except np.linalg.LinAlgError:
-            raise ModelError(f"the mass matrix E is singular at psi = {np.rad2deg(psi):.1f} "
-                             f"deg; some state has no derivative in its equation",
-                             aircraft.source) from None
-        if np.linalg.cond(ET) > 1e14:
-            raise ModelError(f"the mass matrix E is singular at psi = {np.rad2deg(psi):.1f} deg",
-                             aircraft.source)
-        n = ET.shape[0]
-        A, B = lu[:, :n], lu[:, n:]
-        As.append(A)
-        Bs.append(B)
-        Cs.append(Cp @ T @ A + Cp @ Td + C @ T)
-        Ds.append(Cp @ T @ B + D)
-    A, B, C, D = (np.mean(M, axis=0) for M in (As, Bs, Cs, Ds))
-    residue = max(float(np.max(np.abs(M - np.mean(Ms, axis=0)))) if len(Ms) > 1 else 0.0
-                  for Ms in (As, Bs) for M in Ms)
+    n = len(aircraft.states)
+    if mbc:
+        transform = lambda psi: mbc_transform(aircraft, psi)[:2]
+        fixed_names = mbc_transform(aircraft, 0.0)[2]
+    else:
+        transform = lambda psi: (np.eye(n), np.zeros((n, n)))
+        fixed_names = list(aircraft.states)
+    models = azimuth_models(aircraft.jacobians.linearization, point, transform,
+                            aircraft.source)
+    A, B, C, D = models.mean()
+    residue = models.periodic_residue()
     states = list(fixed_names)
     if symmetric:
         P, states = symmetric_transform(aircraft, states)

@@ -81,3 +81,32 @@ def mbc_inverse(psi: float, n_blades: int, n_coordinates: int = 1) -> np.ndarray
     scale = np.array([1.0 if lbl in ("0", "d") else 2.0 for lbl in mbc_labels(n_blades)])
     inverse = (scale[:, None] * t.T) / n_blades
     return np.kron(inverse, np.eye(n_coordinates))
+
+
+def place_blade_transform(T: np.ndarray, T_dot: np.ndarray, displacements: Sequence[int],
+                          rates: Sequence[int], psi: float, n_blades: int, omega: float) -> None:
+    """Write one rotor's blocks into a full-state transform ``x_R = T x_F`` and its time
+    derivative (in place).
+
+    For a blade displacement/rate pair the block is ``[[T_D, 0], [Omega T_1, T_D]]`` (the
+    rotating-frame rate of a blade is ``T_D xi_F' + T_D' xi_F``, Eqns. 3.76-3.77) and its time
+    derivative ``[[Omega T_1, 0], [Omega^2 T_2, Omega T_1]]``, with
+    ``T_D, T_1, T_2 = mbc_matrices(psi, n_blades, n_coordinates)``.
+
+    Parameters
+    ----------
+    T, T_dot : ndarray, shape (n, n)
+        Full-state matrices (identity and zero outside the rotors' blocks).
+    displacements, rates : sequence of int
+        State indices of the blade displacements in blade-major order (``q_{k,b}`` at
+        ``b * n_coordinates + k``) and of their rates, in the same order.
+    psi : float
+        Azimuth of blade 1, rad.
+    n_blades : int
+    omega : float
+        Rotation speed, rad/s.
+    """
+    t, t1, t2 = mbc_matrices(psi, n_blades, len(displacements) // n_blades)
+    D, V = np.ix_(displacements, displacements), np.ix_(rates, displacements)
+    T[D], T[np.ix_(rates, rates)], T[V] = t, t, omega * t1
+    T_dot[D], T_dot[np.ix_(rates, rates)], T_dot[V] = omega * t1, omega * t1, omega**2 * t2

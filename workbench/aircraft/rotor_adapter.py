@@ -46,10 +46,12 @@ from pathlib import Path
 from typing import Any
 
 import casadi as ca
-import numpy as np
 
 from workbench.aircraft import inflow as pitt_peters
-from workbench.aircraft.rotor import CONTROLS, MAX_HARMONICS, RigidFlapBlade, Rotor, rotor_from_mapping
+from workbench.aircraft.blades import RigidFlapBlade
+from workbench.aircraft.rotor import CONTROLS, Rotor
+from workbench.aircraft.rotor_data import MAX_HARMONICS, rotor_from_mapping
+from workbench.aircraft.wing import mirror_dofs
 from workbench.config import as_integer, as_number, as_text, check_keys, load_yaml, where
 from workbench.errors import ConfigError, ModelError
 
@@ -111,7 +113,6 @@ class RotorAdapter:
         if isinstance(blade, RigidFlapBlade):
             per_coordinate = {c: -1.0 for c in blade.coordinates}
         else:
-            from workbench.aircraft.wing import mirror_dofs
             shapes = blade.modal.shapes
             sign = mirror_dofs(shapes.shape[0])
             per_coordinate = {}

@@ -15,26 +15,10 @@ equation (Eqn. 3.54; blade 1's for a rotor), the averaged nacelle hinge equation
 and the averaged inflow equations. Azimuth integrals are means over ``N_psi`` equally spaced
 azimuths (exact for harmonics below ``N_psi``).
 
-Blade 1 only (Sec. 3.4.2): in a trim every body state but the blades' is constant, so
-identical, equally spaced blades follow one periodic motion shifted by their spacing,
-``x_b(psi) = x_1(psi + 2 pi (b - 1)/N_b)``. Blade 1's harmonics are the unknowns; blade b's
-coordinates, rates and accelerations are blade 1's series evaluated at the shifted azimuth, so
-the rigid, wing, nacelle and inflow averages see every blade's motion. Blade b's equation is
-then blade 1's shifted in time, ``E_b(psi) = E_1(psi + 2 pi (b - 1)/N_b)``, and with ``N_b``
-dividing ``N_psi`` its discrete harmonics are blade 1's rotated by ``k 2 pi (b - 1)/N_b``: they
-vanish with blade 1's, the balance of blades 2..N_b is redundant and is dropped. The trim is
-the every-blade trim (``blades="all"``), not an approximation of it. The premise is checked on
-the residual, not assumed: relabelling a rotor's blades by one (``x[p]``) and advancing its
-clock by ``2 pi / N_b`` must permute its blade equations the same way at two random points
-(:func:`_equivariant`). A rotor that fails (a dissimilar blade, a per-blade state the rotor does
-not list in ``blade_states``, a blade coupled to another rotor), or whose ``N_b`` does not
-divide ``N_psi``, keeps every blade's harmonics and balance (``blades="auto"``).
-
-Azimuth symmetry: when every rotor is trimmed on blade 1 and the whole residual passes the same
-check for a common shift ``2 pi / G`` (``G`` the greatest common divisor of the blade counts,
-dividing ``N_psi``), the states at ``psi_j + 2 pi k / G`` are those at ``psi_j`` with the blades
-relabelled, so the aircraft residual and its Jacobian are evaluated at the first ``N_psi / G``
-azimuths only and permuted to the others (``f_x(psi_j + 2 pi k / G) = f_x(psi_j)[p_k][:, p_k]``).
+Blade 1 only (Sec. 3.4.2): a rotor whose blades are identical is trimmed on blade 1's
+harmonics, the other blades following it shifted in azimuth, and the aircraft residual is
+evaluated at only ``N_psi / G`` azimuths when the whole aircraft has the blade symmetry; both
+premises are checked on the residual (:mod:`workbench.aircraft.blade_symmetry`).
 
 Reading of the reference equations
 ----------------------------------
@@ -62,6 +46,7 @@ their own Jacobian row norm at the first iterate; convergence is ``max |scaled| 
 """
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 from typing import Callable
@@ -72,11 +57,11 @@ import scipy.optimize
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_bipartite_matching
 
+from workbench.aircraft.blade_symmetry import azimuth_symmetry, blade_one_followers
+from workbench.aircraft.harmonic_balance import FourierBasis, TrimResult, fourier_basis_at, newton
 from workbench.aircraft.linearize import OperatingPoint
 from workbench.aircraft.rigid_body import RIGID_STATES
-from workbench.errors import TrimError
-
-KNOT = 0.514444444  # m/s
+from workbench.errors import ConfigError, TrimError
 
 
 @dataclass(frozen=True)
@@ -110,39 +95,6 @@ class TrimCondition:
                 "turn_rate_deg_s": float(np.rad2deg(self.turn_rate)),
                 "nacelle_angles_deg": {k: float(np.rad2deg(v))
                                        for k, v in self.nacelle_angles.items()}}
-
-
-@dataclass
-class TrimResult:
-    """A converged trim.
-
-    Attributes
-    ----------
-    unknowns : dict
-        Name -> value of every trim unknown (angles rad, stick in, torques N m).
-    residuals : dict
-        Name -> scaled residual of every trim equation at the solution.
-    max_residual : float
-    point : OperatingPoint
-        States and rates at the ``N_psi`` azimuths and the inputs, for linearization.
-    iterations : int
-    method : str
-        ``newton``, ``continuation+newton`` or ``least_squares+newton``.
-    seconds : float
-    blade_harmonics : dict
-        Every blade's harmonics by the all-blades names (``<rotor>.<coordinate>_<b>``,
-        ``..._<k>c``, ``..._<k>s``; rad or modal units), blade 1's shifted in azimuth for the
-        blades that follow it (:meth:`TrimProblem.blade_harmonics`).
-    """
-
-    unknowns: dict
-    residuals: dict
-    max_residual: float
-    point: OperatingPoint
-    iterations: int
-    method: str
-    seconds: float
-    blade_harmonics: dict = field(default_factory=dict)
 
 
 BLADE_MODES = ("auto", "one", "all")
@@ -216,8 +168,11 @@ class TrimProblem:
         n_psi = condition.n_psi or (max(4 * max([r.model.n_blades for r in ac.rotors()] + [1]),
                                         2 * max_h + 2) if periodic else max(1, 2 * max_h + 1))
         self.psi = 2 * np.pi * np.arange(n_psi) / n_psi
-        self.blade_one: tuple[str, ...] = ()
-        self.followers = {} if blades == "all" else self._blade_one(harmonics)
+        if blades == "all":
+            self.followers, self.blade_one = {}, ()
+        else:
+            self.followers, self.blade_one = blade_one_followers(aircraft, harmonics, n_psi,
+                                                                 blades == "one")
         for s in self.followers:
             del harmonics[s]
         names: list[str] = list(pilot) + ([] if hover else ["alpha", "beta"]) + ["phi", "theta"]
@@ -232,72 +187,9 @@ class TrimProblem:
         self.names, self.harmonics, self.fixed = tuple(names), harmonics, fixed
         self.constants = tuple(constants)
         self.pilot, self.trim_inputs, self.hover = pilot, trim_inputs, hover
-        self._symmetry_steps = self._azimuth_symmetry()
+        self._symmetry_steps = azimuth_symmetry(aircraft, self.blade_one, n_psi)
         self.evaluated_azimuths = n_psi // len(self._symmetry_steps)
         self._build()
-
-    # ------------------------------------------------------------------ blade symmetry
-    def _blade_one(self, harmonics: dict) -> dict:
-        """Followers of the rotors trimmed on blade 1: ``{state: (blade 1 state, shift)}``."""
-        ac, n_psi = self.aircraft, len(self.psi)
-        followers = {}
-        rng = np.random.default_rng(1)
-        for body in ac.rotors():
-            model = body.model
-            nb = int(model.n_blades)
-            blade_states = model.blade_states
-            if nb < 2 or not blade_states:
-                continue
-            local = [f"{body.name}.{d}" for dlist in blade_states.values() for d in dlist]
-            reason = None
-            if model.rotation_speed <= 0.0:
-                reason = "it does not turn"
-            elif any(s not in harmonics for s in local):
-                reason = "a blade coordinate is not a harmonic trim unknown"
-            elif n_psi % nb:
-                reason = f"N_psi = {n_psi} is not a multiple of its {nb} blades"
-            elif not _equivariant(ac, _cyclic_permutation(ac, {body: 1}),
-                                  {body.clock: 2 * np.pi / nb}, _blade_rows(ac, body), rng):
-                reason = "its blades are not identical (the blade equations do not follow " \
-                         "a shift of one blade spacing)"
-            if reason is not None:
-                if self.blades == "one":
-                    raise TrimError(f"rotor {body.name!r} cannot be trimmed on blade 1: "
-                                    f"{reason}; use blades='all'", ac.source)
-                continue
-            for dlist in blade_states.values():
-                lead = f"{body.name}.{dlist[0]}"
-                for b in range(1, nb):
-                    followers[f"{body.name}.{dlist[b]}"] = (lead, 2 * np.pi * b / nb)
-            self.blade_one += (body.name,)
-        return followers
-
-    def _azimuth_symmetry(self) -> list[np.ndarray]:
-        """State permutations ``p_k`` with ``x(psi_j + 2 pi k / G) = x(psi_j)[p_k]``.
-
-        When every rotor with blades is trimmed on blade 1 and the whole residual is
-        equivariant under a shift of all clocks by ``2 pi / G`` (``G`` the greatest common
-        divisor of the blade counts, dividing ``N_psi``) with each rotor's blades relabelled
-        by ``N_b / G``, the residual at ``psi_j + 2 pi k / G`` is the permuted residual at
-        ``psi_j``; otherwise ``[identity]`` (every azimuth evaluated).
-        """
-        ac, n_psi = self.aircraft, len(self.psi)
-        identity = [np.arange(len(ac.states))]
-        bladed = [b for b in ac.rotors() if int(b.model.n_blades) > 1 and b.model.blade_states]
-        if not bladed or any(b.name not in self.blade_one for b in bladed):
-            return identity
-        group = int(np.gcd.reduce([int(b.model.n_blades) for b in bladed]))
-        if group < 2 or n_psi % group:
-            return identity
-        perm = _cyclic_permutation(ac, {b: int(b.model.n_blades) // group for b in bladed})
-        shifts = {k: 2 * np.pi / group for k in range(ac.psi.numel())}
-        if not _equivariant(ac, perm, shifts, np.arange(len(ac.states)),
-                            np.random.default_rng(2)):
-            return identity
-        steps = identity
-        for _ in range(group - 1):
-            steps.append(steps[-1][perm])
-        return steps
 
     # ------------------------------------------------------------------ equations
     def _build(self) -> None:
@@ -316,6 +208,8 @@ class TrimProblem:
         periodic = dict(self.harmonics)
         periodic.update({s: self.harmonics[lead] for s, (lead, _) in self.followers.items()})
         speeds = {s: ac.state_rotation_speed(s) for s in periodic}
+        self._bases = bases = {nh: FourierBasis(nh, len(self.psi))
+                               for nh in {0, *periodic.values()}}
         # The residual at each azimuth enters the equations as a placeholder f_j; its value
         # and exact Jacobian come from one compiled residual Jacobian (chain rule in
         # evaluate), so the trim problem is not a copy of the aircraft per azimuth.
@@ -330,15 +224,14 @@ class TrimProblem:
             for s, value in self.fixed.items():
                 x[ac.state_index[s]] = value
             for s, nh in periodic.items():
+                # Eqns. 3.49-3.51 on the state's own clock; a follower is its lead blade's
+                # series evaluated at the lead's azimuth plus the blade spacing.
                 lead, shift = self.followers.get(s, (s, 0.0))
-                val, d1, d2 = at[lead], 0.0, 0.0
+                coefficients = [at[name] for name in bases[nh].names(lead)]
+                series = [sum(c * b for c, b in zip(coefficients, column))
+                          for column in fourier_basis_at(nh, psi + shift)]
                 omega = speeds[s]
-                for k in range(1, nh + 1):
-                    c, sn = at[f"{lead}_{k}c"], at[f"{lead}_{k}s"]
-                    angle = k * (psi + shift)
-                    val += c * np.cos(angle) + sn * np.sin(angle)
-                    d1 += k * omega * (-c * np.sin(angle) + sn * np.cos(angle))
-                    d2 += -(k * omega) ** 2 * (c * np.cos(angle) + sn * np.sin(angle))
+                val, d1, d2 = series[0], omega * series[1], omega**2 * series[2]
                 i, iv = ac.state_index[s], ac.state_index[ac.velocity_of[s]]
                 x[i], x[iv], xd[i], xd[iv] = val, d1, d1, d2
             for s in self.constants:
@@ -352,9 +245,9 @@ class TrimProblem:
         length = max(1.0, float(np.max(np.linalg.norm(np.array(origins(np.zeros(ac.x.numel()))),
                                                       axis=0))))
         eqs, labels, scales = [], [], []
-        mean = lambda k, weight_fn=None: sum(
-            (fs[j][k] * (weight_fn(p) if weight_fn else 1.0)) for j, p in enumerate(self.psi)
-        ) / len(self.psi)
+        # Harmonic balance (Eqn. 3.54): residual row k projected on a column of the basis.
+        project = lambda k, weights: sum(fs[j][k] * w for j, w in enumerate(weights))
+        mean = lambda k: project(k, bases[0].projection[:, 0])
         for k, s in enumerate(RIGID_STATES[:6]):
             eqs.append(mean(k))
             labels.append(f"{s} ({'force' if k < 3 else 'moment'})")
@@ -372,14 +265,11 @@ class TrimProblem:
             scales += [1.0, 1.0]
         for s, nh in self.harmonics.items():
             row = ac.state_index[ac.velocity_of[s]]
-            eqs.append(mean(row))
-            labels.append(f"{ac.velocity_of[s]} (mean)")
-            scales.append(None)
-            for k in range(1, nh + 1):
-                eqs.append(2 * mean(row, lambda p, k=k: np.cos(k * p)))
-                eqs.append(2 * mean(row, lambda p, k=k: np.sin(k * p)))
-                labels += [f"{ac.velocity_of[s]} ({k}c)", f"{ac.velocity_of[s]} ({k}s)"]
-                scales += [None, None]
+            basis = bases[nh]
+            for column, label in enumerate(basis.labels()):
+                eqs.append(project(row, basis.projection[:, column]))
+                labels.append(f"{ac.velocity_of[s]} ({'mean' if column == 0 else label})")
+                scales.append(None)
         for s in self.fixed:
             row = ac.state_index[ac.velocity_of[s]]
             eqs.append(mean(row))
@@ -535,11 +425,9 @@ class TrimProblem:
                 (lead, shift), nh = self.followers[s], self.harmonics[self.followers[s][0]]
             else:
                 continue
-            out[s] = value[lead]
-            for k in range(1, nh + 1):
-                c, sn = value[f"{lead}_{k}c"], value[f"{lead}_{k}s"]
-                out[f"{s}_{k}c"] = c * np.cos(k * shift) + sn * np.sin(k * shift)
-                out[f"{s}_{k}s"] = -c * np.sin(k * shift) + sn * np.cos(k * shift)
+            basis = self._bases[nh]
+            shifted = basis.shifted([value[name] for name in basis.names(lead)], shift)
+            out.update(zip(basis.names(s), map(float, shifted)))
         return out
 
     def operating_point(self, y) -> OperatingPoint:
@@ -556,57 +444,6 @@ def _mass(aircraft) -> float:
     E = aircraft.jacobians.residual_derivatives(np.zeros(n), np.zeros(n), np.zeros(m),
                                      np.zeros(aircraft.psi.numel()))[1]
     return float(E[0, 0])
-
-
-def _cyclic_permutation(aircraft, shifts: dict) -> np.ndarray:
-    """State index permutation ``p`` relabelling each rotor's blades: ``x[p]`` has blade b's
-    coordinates and rates where ``x`` has blade ``b + shifts[rotor]``'s (cyclically)."""
-    index, velocity = aircraft.state_index, aircraft.velocity_of
-    perm = np.arange(len(aircraft.states))
-    for body, k in shifts.items():
-        nb = int(body.model.n_blades)
-        for dlist in body.model.blade_states.values():
-            for b in range(nb):
-                dst, src = f"{body.name}.{dlist[b]}", f"{body.name}.{dlist[(b + k) % nb]}"
-                perm[index[dst]] = index[src]
-                if dst in velocity:
-                    perm[index[velocity[dst]]] = index[velocity[src]]
-    return perm
-
-
-def _blade_rows(aircraft, body) -> np.ndarray:
-    """Indices of a rotor's blade equations (displacement and rate rows)."""
-    index, velocity = aircraft.state_index, aircraft.velocity_of
-    rows = []
-    for dlist in body.model.blade_states.values():
-        for d in dlist:
-            name = f"{body.name}.{d}"
-            rows += [index[name]] + ([index[velocity[name]]] if name in velocity else [])
-    return np.array(rows, int)
-
-
-def _equivariant(aircraft, perm: np.ndarray, shifts: dict, rows: np.ndarray, rng) -> bool:
-    """Whether ``f(xdot[p], x[p], u, psi + shift)[rows] = f(xdot, x, u, psi)[p][rows]`` at two
-    generic points (``shifts``: clock index -> azimuth shift, rad).
-
-    This is the blade symmetry the blade-1 trim rests on (module docstring): identical blades
-    at equal spacing, each seeing the same hub, inflow and controls. Dissimilar blades, a
-    per-blade state outside ``blade_states`` or a blade coupled to another rotor fail it.
-    """
-    n, m, n_clock = len(aircraft.states), len(aircraft.inputs), aircraft.psi.numel()
-    shift = np.array([shifts.get(k, 0.0) for k in range(n_clock)])
-    for _ in range(2):
-        x = 0.05 + 0.02 * rng.standard_normal(n)
-        xd = 0.02 * rng.standard_normal(n)
-        u = 0.1 * rng.standard_normal(m)
-        psi = rng.uniform(0.0, 2 * np.pi, n_clock)
-        base = np.array(aircraft.residual(xd, x, u, psi)).ravel()
-        moved = np.array(aircraft.residual(xd[perm], x[perm], u, psi + shift)).ravel()
-        want, got = base[perm][rows], moved[rows]
-        size = max(1.0, float(np.max(np.abs(want), initial=0.0)))
-        if not np.allclose(got, want, rtol=1e-9, atol=1e-11 * size, equal_nan=True):
-            return False
-    return True
 
 
 def body_fixed(body, condition: TrimCondition) -> dict:
@@ -633,7 +470,8 @@ def trim(aircraft, condition: TrimCondition | None = None, initial: dict | None 
          continuation: bool = True, blades: str = "auto") -> TrimResult:
     """Trim the aircraft at a flight condition (Sec. 3.4).
 
-    Newton's method with the exact Jacobian and a backtracking line search; if it stalls in
+    Newton's method with the exact Jacobian (:func:`~workbench.aircraft.harmonic_balance.newton`,
+    its Armijo safeguard on the scaled residual); if it stalls in
     forward flight without a given start, a speed continuation (trims at 0 and half the speed,
     each from the previous); then a globalized fallback (``scipy.optimize.least_squares``
     with the exact Jacobian, trust region) followed by Newton polishing.
@@ -681,7 +519,7 @@ def trim(aircraft, condition: TrimCondition | None = None, initial: dict | None 
             y[problem.names.index(k)] = v
     scale = problem.scale_vector(y)
     y0 = y.copy()
-    y, it, ok = _newton(problem, y, scale, tol, max_iterations, progress)
+    y, it, ok = newton(problem.evaluate, y, scale, tol, max_iterations, progress)
     method = "newton"
     if not ok and condition.speed != 0.0 and initial is None and continuation:
         # Speed continuation from hover: each trim starts from the previous one.
@@ -697,7 +535,7 @@ def trim(aircraft, condition: TrimCondition | None = None, initial: dict | None 
             for k, v in previous.unknowns.items():
                 if k in problem.names:
                     guess[problem.names.index(k)] = v
-            y2, it2, ok = _newton(problem, guess, scale, tol, max_iterations, progress)
+            y2, it2, ok = newton(problem.evaluate, guess, scale, tol, max_iterations, progress)
             it += it2
             if ok:
                 y, method = y2, "continuation+newton"
@@ -708,7 +546,7 @@ def trim(aircraft, condition: TrimCondition | None = None, initial: dict | None 
         jac = lambda z: problem.evaluate(z)[1] / scale[:, None]
         sol = scipy.optimize.least_squares(fun, y, jac=jac, method="trf", xtol=1e-15,
                                            ftol=1e-15, gtol=1e-15, max_nfev=500)
-        y, it2, ok = _newton(problem, sol.x, scale, tol, max_iterations, progress)
+        y, it2, ok = newton(problem.evaluate, sol.x, scale, tol, max_iterations, progress)
         it += it2 + int(sol.nfev)
         method = "least_squares+newton"
     R, _ = problem.evaluate(y)
@@ -722,37 +560,60 @@ def trim(aircraft, condition: TrimCondition | None = None, initial: dict | None 
                         f"scaled residuals: {listing}", aircraft.source)
     unknowns = dict(zip(problem.names, map(float, y)))
     _check_limits(aircraft, unknowns, condition)
-    return TrimResult(unknowns, residuals, worst, problem.operating_point(y), it, method,
-                      time.perf_counter() - started, problem.blade_harmonics(y))
+    point = problem.operating_point(y)
+    return TrimResult(unknowns, residuals, worst, point, it, method,
+                      time.perf_counter() - started, problem.blade_harmonics(y),
+                      dict(zip(aircraft.inputs, map(float, point.u))))
 
 
-def _newton(problem, y, scale, tol, max_iterations, progress):
-    y = np.array(y, dtype=float)
-    for it in range(max_iterations + 1):
-        R, J = problem.evaluate(y)
-        norm = float(np.max(np.abs(R / scale))) if R.size else 0.0
-        if progress is not None:
-            progress(it, norm)
-        if norm < tol:
-            return y, it, True
-        if it == max_iterations or not np.all(np.isfinite(J)):
-            break
-        try:
-            step = np.linalg.solve(J, -R)
-        except np.linalg.LinAlgError:
-            step = np.linalg.lstsq(J, -R, rcond=None)[0]
-        merit = np.linalg.norm(R / scale)
-        lam = 1.0
-        while lam > 1e-4:
-            trial = y + lam * step
-            Rt = problem.evaluate(trial)[0]
-            if np.all(np.isfinite(Rt)) and np.linalg.norm(Rt / scale) < (1 - 1e-4 * lam) * merit:
-                break
-            lam *= 0.5
-        else:
-            return y, it, False
-        y = trial
-    return y, max_iterations, False
+#: Knot in the model's velocity unit, by ``units.length``.
+KNOT_IN = {"m": 0.5144444444444445, "ft": 1.6878098571011957}
+
+
+def trim_condition(aircraft, speed_kt: float = 0.0, climb_deg: float = 0.0,
+                   turn_rate_deg_s: float = 0.0, nacelle_deg: dict | None = None) -> TrimCondition:
+    """A trim condition from the units of the command line and design files, checked.
+
+    Parameters
+    ----------
+    aircraft : Aircraft
+        Gives the velocity unit (``units.length``: m or ft) and the nacelles.
+    speed_kt : float
+        Flight speed, kt (>= 0).
+    climb_deg : float
+        Flight-path angle, deg (strictly between -90 and 90).
+    turn_rate_deg_s : float
+        Turn rate, deg/s.
+    nacelle_deg : dict, optional
+        Nacelle body name -> hinge angle, deg (default each nacelle's ``trim_angle_deg``).
+
+    Raises
+    ------
+    ConfigError
+        A nacelle the aircraft does not have, a value that is not a finite number in its
+        range, or a length unit that is not m or ft.
+    """
+    known = [n for n, b in aircraft.bodies.items() if b.hinge_state is not None]
+    for name in nacelle_deg or {}:
+        if name not in known:
+            raise ConfigError(f"no nacelle {name!r} to set (nacelles: "
+                              f"{', '.join(known) or 'none'})", aircraft.source)
+    for label, value, low, high in (("speed_kt (--speed)", speed_kt, 0.0, math.inf),
+                                    ("climb_deg (--climb)", climb_deg, -90.0, 90.0),
+                                    ("turn_rate_deg_s (--turn-rate)", turn_rate_deg_s, -math.inf, math.inf),
+                                    *((f"nacelle angle {k} (--nacelle)", v, -math.inf, math.inf)
+                                      for k, v in (nacelle_deg or {}).items())):
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and low <= value <= high
+                and not (high == 90.0 and abs(value) == 90.0)):
+            bounds = {0.0: ">= 0", -90.0: "strictly between -90 and 90"}.get(low, "finite")
+            raise ConfigError(f"{label} must be a number {bounds}, got {value!r}", "trim condition")
+    unit = aircraft.units.get("length", "m")
+    if unit not in KNOT_IN:
+        raise ConfigError(f"units.length must be m or ft to convert knots, got {unit!r}",
+                          f"{aircraft.source}: field units.length")
+    return TrimCondition(speed=float(speed_kt) * KNOT_IN[unit], climb=np.deg2rad(climb_deg),
+                         turn_rate=np.deg2rad(turn_rate_deg_s),
+                         nacelle_angles={k: np.deg2rad(v) for k, v in (nacelle_deg or {}).items()})
 
 
 def _condition_text(condition: TrimCondition) -> str:

@@ -53,7 +53,7 @@ from workbench.aircraft.beam import (GAUSS_POINTS, GAUSS_WEIGHTS, Beam, ModalBea
                                      torsion_shape)
 from workbench.aircraft.beam_data import BEAM_LENGTH_RANGE, BeamData, LumpedMass, beam_data_from_mapping
 from workbench.aircraft.hub import RotorBody
-from workbench.aircraft.rotor import MAX_HARMONICS
+from workbench.aircraft.rotor_data import MAX_HARMONICS
 from workbench.aircraft.tree import Body, BodySpec, cross, rotation_matrix
 from workbench.config import as_integer, as_mapping, as_number, as_text, as_vector, check_keys, where
 from workbench.errors import ConfigError

@@ -342,7 +342,7 @@ def _nacelles(args) -> dict[str, float] | None:
 
 
 def _cmd_trim(args) -> int:
-    from workbench.aircraft.commands import trim_command
+    from workbench.cli.aircraft import trim_command
 
     doc = trim_command(args.model, speed_kt=args.speed, climb_deg=args.climb, turn_rate_deg_s=args.turn_rate,
                        nacelle_deg=_nacelles(args))
@@ -351,7 +351,7 @@ def _cmd_trim(args) -> int:
 
 
 def _cmd_linearize(args) -> int:
-    from workbench.aircraft.commands import linearize_command
+    from workbench.cli.aircraft import linearize_command
 
     model = linearize_command(args.model, out_path=args.out, speed_kt=args.speed, climb_deg=args.climb,
                               turn_rate_deg_s=args.turn_rate, reduce=args.reduce, nacelle_deg=_nacelles(args))
@@ -360,7 +360,7 @@ def _cmd_linearize(args) -> int:
 
 
 def _cmd_modes(args) -> int:
-    from workbench.aircraft.commands import modes_command
+    from workbench.cli.aircraft import modes_command
 
     frame = modes_command(args.model, speed_kt=args.speed)
     if args.format == "json":
@@ -371,7 +371,7 @@ def _cmd_modes(args) -> int:
 
 
 def _cmd_rotor(args) -> int:
-    from workbench.aircraft.rotor import rotor_command
+    from workbench.cli.rotor import rotor_command
 
     doc = rotor_command(args.rotor, thrust_lb=args.thrust, collective_deg=args.collective, mu=args.mu)
     _print_document(doc, args.format)

@@ -16,7 +16,7 @@ The path rule (:func:`resolve_input_path`), the only one: a relative path is tak
 the design file's folder, else its parent (the repository: ``designs/x.yaml`` naming
 ``models/lctr2.yaml``), else the working directory. Aircraft plants are cached under
 ``<repository>/reports/.cache/`` by the content of every file they were built from
-(:func:`workbench.aircraft.commands.cached_aircraft_plant`).
+(:func:`workbench.aircraft.plant_cache.cached_aircraft_plant`).
 """
 from __future__ import annotations
 
@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-from workbench.aircraft.commands import cached_aircraft_plant
+from workbench.aircraft.plant_cache import cached_aircraft_plant
 from workbench.config import check_keys, plain, require, where
 from workbench.errors import ConfigError, WorkbenchError
 from workbench.lti.linear_model import LinearModel
