@@ -6,15 +6,15 @@ import numpy as np
 import pytest
 import scipy.optimize
 
-from workbench.aircraft.inflow import (APPARENT_MASS, gain_matrix, hover_time_constant,
-                                       pitt_peters_residual)
+from workbench.aircraft.inflow import (APPARENT_MASS, gain_matrix, hover_inflow,
+                                       hover_time_constant, pitt_peters_residual)
 
 
-def steady_inflow(forcing, mu_x=0.0, mu_y=0.0, direction=1):
+def steady_inflow(forcing, mu_x=0.0, mu_y=0.0, direction=1, start=0.05):
     lam = ca.SX.sym("lam", 3)
     r = ca.Function("r", [lam], [pitt_peters_residual(ca.DM.zeros(3), lam, forcing, mu_x,
                                                       mu_y, 0.0, direction)])
-    return scipy.optimize.fsolve(lambda v: np.array(r(v)).ravel(), [0.05, 0.0, 0.0],
+    return scipy.optimize.fsolve(lambda v: np.array(r(v)).ravel(), [start, 0.0, 0.0],
                                  xtol=1e-14)
 
 
@@ -67,3 +67,27 @@ def test_edgewise_limit_of_gain_matrix():
     gains = np.array(gain_matrix(mu, 0.0, lam, v_t))
     np.testing.assert_allclose(gains, [[0.5, 0, 15 * math.pi / 64], [0, 4, 0],
                                        [15 * math.pi / 64, 0, 0]], atol=1e-7)
+
+
+@pytest.mark.parametrize("mu", [0.0, 0.1, 0.3])
+def test_negative_thrust_is_the_mirror_image_of_positive(mu):
+    """A rotor with thrust -C_T is the mirror image in the disk plane of one with +C_T: the
+    flow through the disk, the freestream and the first moments all change sign, the advance
+    ratio does not, so the Pitt-Peters residual is odd, r(-lambda, -F, -lambda_f) =
+    -r(lambda, F, lambda_f), and the steady solution flips sign; in hover it is momentum
+    theory's lambda_0 = -sqrt(-C_T/2) (2 |lambda| lambda = C_T)."""
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        lam = np.array([0.02, 0.0, 0.0]) + 0.01 * rng.standard_normal(3)
+        forcing, rate = 0.004 * rng.standard_normal(3), 0.01 * rng.standard_normal(3)
+        lambda_f = 0.005 * rng.standard_normal()
+        plus = np.array(pitt_peters_residual(rate, lam, forcing, mu, 0.02, lambda_f)).ravel()
+        minus = np.array(pitt_peters_residual(-rate, -lam, -forcing, mu, 0.02,
+                                              -lambda_f)).ravel()
+        np.testing.assert_allclose(minus, -plus, rtol=1e-12, atol=1e-15)
+    ct = 0.006
+    up, down = steady_inflow([ct, 0.001, 0.0005], mu), steady_inflow([-ct, -0.001, -0.0005], mu, start=-0.05)
+    np.testing.assert_allclose(down, -up, rtol=1e-9, atol=1e-12)
+    if mu == 0.0:
+        assert down[0] == pytest.approx(-math.sqrt(ct / 2), abs=1e-10)
+        assert hover_inflow(-ct) == pytest.approx(down[0], abs=1e-10)

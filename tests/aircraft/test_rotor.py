@@ -57,6 +57,33 @@ def test_hover_thrust_matches_blade_element_momentum(hover_rotor, collective_deg
     assert trim.outputs["C_T"] == pytest.approx(expected, rel=0.01)
 
 
+@pytest.mark.parametrize("collective_deg", [0.0, 2.0, 4.0, 6.0])
+def test_negative_hover_thrust_matches_blade_element_momentum(collective_deg):
+    """A 3-bladed rotor with -8.6 deg (-0.15 rad) of linear twist at low collective pushes the
+    air up: its thrust is negative. Blade-element theory with momentum theory over the whole
+    disk (the uniform inflow that steady Pitt-Peters gives in hover), both signs of the thrust,
+    ``C_T = (sigma a / 2)(theta_0/3 + theta_tw/4 - lambda/2)`` with ``2 |lambda| lambda = C_T``,
+    solved here on its own, must give the trimmed rotor's thrust and inflow (flow up through
+    the disk, ``lambda = -sqrt(-C_T/2)``) to the 1 % of the positive-thrust check."""
+    twist = -0.15
+    rotor = articulated(n_blades=3, twist=twist)
+    theta0 = math.radians(collective_deg)
+    sigma = 3 * CHORD / (math.pi * RADIUS)
+
+    def closed_form(ct):
+        lam = math.copysign(math.sqrt(abs(ct) / 2), ct)
+        return sigma * LIFT_SLOPE / 2 * (theta0 / 3 + twist / 4 - lam / 2) - ct
+
+    expected = scipy.optimize.brentq(closed_form, -0.05, 0.0)
+    trim = rotor.trim(collective=theta0)
+    assert expected < 0.0
+    assert trim.outputs["C_T"] == pytest.approx(expected, rel=0.01)
+    assert trim.unknowns["lambda_0"] == pytest.approx(-math.sqrt(-expected / 2), rel=0.01)
+    # and the inflow is momentum theory's for the rotor's own thrust
+    assert trim.unknowns["lambda_0"] == pytest.approx(-math.sqrt(-trim.outputs["C_T"] / 2),
+                                                      rel=1e-9)
+
+
 def test_steady_pitt_peters_is_momentum_inflow(hover_rotor):
     trim = hover_rotor.trim(collective=math.radians(10.0))
     assert trim.unknowns["lambda_0"] == pytest.approx(math.sqrt(trim.outputs["C_T"] / 2), abs=1e-6)

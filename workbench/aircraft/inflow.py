@@ -34,10 +34,19 @@ radius over R, ``psi`` the blade azimuth from the tail in the direction of rotat
   ``F = (C_T, -C_L, -C_M)`` as in Eqn. 2.133; for a clockwise rotor ``C_sin = +C_L``.
 
 Signs: ``lambda`` is positive **down** through the disk (along the non-rotating shaft z axis);
-``C_T`` positive up (opposite to z). In hover ``Lt = diag(1/2, 2, 2)``, ``V_T = lambda_0`` and
+``C_T`` positive up (opposite to z). In hover ``Lt = diag(1/2, 2, 2)``, ``V_T = |lambda_0|`` and
 the steady solution is ``lambda_0 = sqrt(C_T / 2)`` (momentum theory); at fixed thrust the
 lambda_0 equation ``M_11 lambda_0' + 2 lambda_0^2 = C_T`` has the time constant
 ``M_11 / (4 lambda_0)`` (in units of 1/Omega).
+
+Negative thrust (``C_T < 0``: a rotor pushing the air up, e.g. little collective on a twisted
+blade): the flow through the disk is up, ``lambda < 0``, and the rotor is the mirror image in
+the disk plane of one with thrust ``-C_T``. The wake skew is measured from the direction the
+wake leaves, ``tan chi = mu / |lambda|``, so ``Lt(mu, lambda) = Lt(mu, -lambda)``, and with
+``V_T`` and ``V_m`` even in ``(lambda_f, lambda_0)`` the equations are odd: the steady hover
+solution is momentum theory's ``2 |lambda_0| lambda_0 = C_T``, ``lambda_0 = -sqrt(-C_T / 2)``
+(:func:`hover_inflow`). Exactly zero flow in hover (``C_T = 0``) is the one singular point of
+the mass flow.
 
 Wake-skew direction: with ``s = +1`` for counter-clockwise and ``-1`` for clockwise rotation and
 the hub's air-relative in-plane velocity ``(mu_x, mu_y)`` (flight velocity over Omega R, shaft
@@ -89,7 +98,8 @@ def flow_parameters(mu_x, mu_y, lambda_f, lambda_0):
 
 
 def gain_matrix(mu_x, mu_y, lam, v_t, direction: int = 1):
-    """Wake-skew gain matrix ``Lt`` (order lambda_0, lambda_s, lambda_c), see module docstring.
+    """Wake-skew gain matrix ``Lt`` (order lambda_0, lambda_s, lambda_c), see module docstring
+    (``chi`` from the flow's magnitude ``|lam|``, so either sign of the flow through the disk).
 
     Parameters
     ----------
@@ -102,7 +112,11 @@ def gain_matrix(mu_x, mu_y, lam, v_t, direction: int = 1):
     -------
     casadi.SX, shape (3, 3)
     """
-    skew = v_t + lam                    # (1 + cos chi) V_T
+    # (1 + cos chi) V_T with cos chi = |lambda| / V_T: the wake leaves the disk along the
+    # flow through it, downward for lambda > 0 and upward for lambda < 0 (negative thrust,
+    # the rotor's mirror image in the disk plane); lambda + V_T would vanish in a hover with
+    # upward flow and make every gain 0/0.
+    skew = v_t + ca.fabs(lam)
     t_s = -direction * mu_y / skew      # tan(chi/2) times the wake direction
     t_c = mu_x / skew
     k = 15.0 * math.pi / 64.0
@@ -144,8 +158,12 @@ def pitt_peters_residual(lambda_rate, lambdas, forcing, mu_x, mu_y, lambda_f,
 
 
 def hover_inflow(thrust_coefficient: float) -> float:
-    """Momentum-theory hover inflow ``sqrt(C_T / 2)`` (dimensionless, positive down)."""
-    return math.sqrt(max(thrust_coefficient, 0.0) / 2.0)
+    """Momentum-theory hover inflow (dimensionless, positive down): ``2 |lambda| lambda = C_T``.
+
+    ``sqrt(C_T / 2)`` for an upward thrust; a downward thrust is the same rotor upside down,
+    pushing the air up through the disk: ``-sqrt(-C_T / 2)``.
+    """
+    return math.copysign(math.sqrt(abs(thrust_coefficient) / 2.0), thrust_coefficient)
 
 
 def hover_time_constant(lambda_0: float) -> float:
