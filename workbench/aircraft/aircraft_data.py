@@ -79,7 +79,7 @@ def aircraft_from_mapping(doc: Any, source: str = "<input>") -> Aircraft:
                    "density": as_number(env, "density", at, default=1.225, low=0.0)}
     bodies = {spec.name: _body(spec, environment) for spec in specs}
     for spec in specs:
-        partner = getattr(bodies[spec.name], "mirror_of", None)
+        partner = bodies[spec.name].mirror_of
         if partner is not None and (partner not in bodies or partner == spec.name):
             raise ConfigError(f"mirror_of names body {partner!r}, which is not another body of "
                               f"the aircraft", where(spec.data, "mirror_of", spec.location))

@@ -35,10 +35,15 @@ which lets the aircraft trim fall back to its speed continuation and least-squar
 Why these constants: ``c = 1e-4`` is the customary Armijo fraction (Dennis & Schnabel, 1983,
 Sec. 6.3; Nocedal & Wright, 2006, Sec. 3.1): it asks for a decrease, not an optimal one, so it
 rejects only steps that overshoot. Halving down to ``1e-4`` is at most 14 trials: a direction
-that gains nothing over ``1e-4`` of its length is not worth following. Both trims converge to
-the same solutions as with the safeguards they had before (the aircraft: this one; the isolated
-rotor: a non-monotone max-norm test), which accepted full steps near the solution as this one does.
-A singular Jacobian gives the least-squares step.
+that gains nothing over ``1e-4`` of its length is not worth following. A singular Jacobian
+gives the least-squares step.
+
+Why this safeguard and not the isolated rotor's former one (accept a step whose max-norm grows
+up to 1000-fold, three times in a row): the monotone test keeps Newton on the branch it starts
+from. Measured on the model and rotor files, both reach the same trims where both converge
+near the start, but the growth limit let the UH-60A tail rotor at ``mu = 0.2`` jump to a root
+with 95 deg of coning and no thrust, and the example tiltrotor at 60 kt to one with 25 deg of
+cyclic flapping and -17 in of stick, where this one finds the trims that continue from hover.
 """
 from __future__ import annotations
 
