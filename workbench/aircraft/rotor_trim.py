@@ -34,6 +34,16 @@ from workbench.errors import TrimError
 START_COLLECTIVE = np.radians(8.0)
 #: Thrust coefficient of the momentum-theory inflow that starts a trim at a given collective.
 START_THRUST_COEFFICIENT = 0.008
+#: Smallest thrust coefficient magnitude whose momentum inflow starts a trim: zero flow is the
+#: singular point of the Pitt-Peters mass flow in hover.
+MIN_START_THRUST = 1e-6
+
+
+def start_inflow(thrust_coefficient: float) -> float:
+    """Momentum-theory hover inflow of ``thrust_coefficient`` (either sign, magnitude at least
+    that of :data:`MIN_START_THRUST`), a trim's starting ``lambda_0``."""
+    return pitt_peters.hover_inflow(thrust_coefficient if abs(thrust_coefficient) >= MIN_START_THRUST
+                                    else MIN_START_THRUST)
 
 
 class RotorTrimProblem:
@@ -109,8 +119,8 @@ class RotorTrimProblem:
 
     def _start(self, thrust_coefficient, initial: TrimResult | None) -> np.ndarray:
         """First iterate: a previous trim's unknowns where given, else rest; the inflow of
-        momentum theory (:func:`workbench.aircraft.inflow.hover_inflow`) for the target or
-        for :data:`START_THRUST_COEFFICIENT`."""
+        momentum theory (:func:`start_inflow`) for the target (at least as large, in the
+        target's direction, as the previous trim's) or for :data:`START_THRUST_COEFFICIENT`."""
         rotor, z = self.rotor, np.zeros(len(self.names))
         index = {name: k for k, name in enumerate(self.names)}
         ni, target = rotor.n_inflow, self.thrust_target
@@ -121,12 +131,12 @@ class RotorTrimProblem:
             if target:
                 z[index["theta_0"]] = initial.inputs["theta_0"]
                 if ni:
-                    momentum = pitt_peters.hover_inflow(thrust_coefficient)
+                    momentum = start_inflow(thrust_coefficient)
                     z[index["lambda_0"]] = (max if momentum > 0 else min)(z[index["lambda_0"]],
                                                                           momentum)
         else:
             if ni:
-                z[index["lambda_0"]] = pitt_peters.hover_inflow(
+                z[index["lambda_0"]] = start_inflow(
                     thrust_coefficient if target else START_THRUST_COEFFICIENT)
             if target:
                 z[index["theta_0"]] = START_COLLECTIVE

@@ -39,6 +39,8 @@ Reading of the reference equations
   ``xi' = Omega dxi/dpsi``, ``xi'' = Omega^2 d2xi/dpsi2``; a blade state's ``psi`` and
   ``Omega`` are its own rotor's (one clock per rotor speed, all sampled at the same
   ``N_psi`` azimuths of their own revolution), so a tail rotor trims on its own azimuth.
+  The series and the projections of Eqn. 3.54 are those of
+  :class:`~workbench.aircraft.harmonic_balance.FourierBasis`, the isolated rotor's too.
 
 Scaling: force equations are divided by the weight, moment equations by the weight times
 ``reference_length`` (the largest body offset, at least one length unit), all others by
