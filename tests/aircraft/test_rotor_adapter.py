@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from workbench.aircraft.aircraft_data import load_aircraft
-from workbench.aircraft.linearize import finite_difference_jacobians, jacobian_function, linearize
+from workbench.aircraft.jacobians import central_difference_jacobians
+from workbench.aircraft.linearize import linearize
 from workbench.aircraft.rotor import load_rotor
 from workbench.aircraft.trim import TrimCondition, trim
 
@@ -38,22 +39,22 @@ def test_hover_trim_matches_the_isolated_rotor(rigid):
     rotor, _ = load_rotor(ROOT / "rotors" / "tiltrotor_3blade.yaml")
     alone = rotor.trim(collective=collective, hub=rotor.hub_motion(gravity=G), n_harmonics=2)
     # the same inflow and coning from the rotor's own harmonic balance ...
-    assert y["rotor_left.lambda_0"] == pytest.approx(alone.inflow[0], rel=1e-9)
-    assert y["rotor_left.beta_1"] == pytest.approx(alone.harmonics[0, 0], rel=1e-9)
+    assert y["rotor_left.lambda_0"] == pytest.approx(alone.unknowns["lambda_0"], rel=1e-9)
+    assert y["rotor_left.beta_1"] == pytest.approx(alone.unknowns["beta_1"], rel=1e-9)
     # ... the clockwise mirror image flaps the other way along its frame's third axis ...
     assert y["rotor_right.beta_1"] == pytest.approx(-y["rotor_left.beta_1"], rel=1e-12)
     # ... and two hub forces (blade weight included) carry the rest of the aircraft
     rest = 3000.0 + 2 * 650.0
-    assert -2 * alone.hub_loads[2] == pytest.approx(rest * G, rel=1e-9)
+    assert -2 * alone.outputs["F_z"] == pytest.approx(rest * G, rel=1e-9)
 
 
 def test_exact_jacobians_with_rotors_match_central_differences(rigid):
     aircraft, result = rigid
     point = result.point
     j = 5
-    exact = [np.array(M) for M in jacobian_function(aircraft)(point.xdot[j], point.x[j],
+    exact = [np.array(M) for M in aircraft.jacobians.linearization(point.xdot[j], point.x[j],
                                                               point.u, point.psi[j])]
-    fd = finite_difference_jacobians(aircraft, point.xdot[j], point.x[j], point.u,
+    fd = central_difference_jacobians(aircraft, point.xdot[j], point.x[j], point.u,
                                      point.psi[j], step=1e-4)
     for name, A, B in zip(("E", "F", "G", "C'", "C", "D"), exact, fd):
         big = np.abs(A) > 1e-8

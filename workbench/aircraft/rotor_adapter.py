@@ -46,10 +46,12 @@ from pathlib import Path
 from typing import Any
 
 import casadi as ca
-import numpy as np
 
 from workbench.aircraft import inflow as pitt_peters
-from workbench.aircraft.rotor import CONTROLS, MAX_HARMONICS, RigidFlapBlade, Rotor, rotor_from_mapping
+from workbench.aircraft.blades import RigidFlapBlade
+from workbench.aircraft.rotor import CONTROLS, Rotor
+from workbench.aircraft.rotor_data import MAX_HARMONICS, rotor_from_mapping
+from workbench.aircraft.wing import mirror_dofs
 from workbench.config import as_integer, as_number, as_text, check_keys, load_yaml, where
 from workbench.errors import ConfigError, ModelError
 
@@ -111,7 +113,6 @@ class RotorAdapter:
         if isinstance(blade, RigidFlapBlade):
             per_coordinate = {c: -1.0 for c in blade.coordinates}
         else:
-            from workbench.aircraft.wing import mirror_dofs
             shapes = blade.modal.shapes
             sign = mirror_dofs(shapes.shape[0])
             per_coordinate = {}
@@ -125,6 +126,24 @@ class RotorAdapter:
             for c, value in per_coordinate.items():
                 signs[f"{c}_{b}"] = signs[f"{c}_dot_{b}"] = value
         return signs
+
+    def check_mirror_image(self, left, location: str) -> None:
+        """Check this rotor can be the mirror image of ``left`` (opposite directions, same
+        blades, every blade mode mirror symmetric).
+
+        Raises
+        ------
+        ModelError
+            Same rotation direction, different blades, or a blade mode without a mirror sign.
+        """
+        if self.direction == left.direction:
+            raise ModelError("mirror-image rotors turn in opposite directions", location)
+        if self.n_blades != left.n_blades or tuple(self.blade_states) != tuple(left.blade_states):
+            raise ModelError("mirror-image rotors need the same blades", location)
+        if any(v is None for v in self.mirror_signs.values()):
+            raise ModelError("a blade mode of the rotor is not mirror symmetric (flap-lag "
+                             "coupled); the symmetric/antisymmetric transform needs pure modes",
+                             location)
 
     def trim_initial(self) -> dict:
         """Starting values of trim unknowns (local names): the momentum-theory inflow."""
@@ -242,19 +261,3 @@ def rotor_model_from_mapping(model: Any, spec, environment: dict | None = None) 
         raise ConfigError(exc.message, location) from None
 
 
-def mirror_sign_check(right: RotorAdapter, left: RotorAdapter, location: str) -> None:
-    """Check two rotors declared as mirror images can be (opposite directions, same blades).
-
-    Raises
-    ------
-    ModelError
-        Same rotation direction, different blade counts, or a blade mode without a mirror sign.
-    """
-    if right.direction == left.direction:
-        raise ModelError("mirror-image rotors turn in opposite directions", location)
-    if right.n_blades != left.n_blades or right.coordinates != left.coordinates:
-        raise ModelError("mirror-image rotors need the same blades", location)
-    if any(v is None for v in right.mirror_signs.values()):
-        raise ModelError("a blade mode of the rotor is not mirror symmetric (flap-lag "
-                         "coupled); the symmetric/antisymmetric transform needs pure modes",
-                         location)

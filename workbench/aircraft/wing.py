@@ -4,7 +4,7 @@ flaperons, artificial modal damping, root strains, and force summation to the ro
 Reading of the reference equations
 ----------------------------------
 * Sec. 2.5.11.1: a wing is a beam with zero rotation speed and precone; its modal equations
-  (Eqns. 3.5-3.6) are :class:`workbench.aircraft.beam.ModalBeam`'s residual with the wing root
+  (Eqns. 3.5-3.6) are :class:`workbench.aircraft.modal_beam.ModalBeam`'s residual with the wing root
   motion (App. A) as ``root_motion``, the aerodynamic line loads and the loads of the bodies
   it carries (nacelles) as point loads at their stations; Sec. 3.2.2 adds artificial modal
   damping (about 6 %).
@@ -39,7 +39,7 @@ Reading of the reference equations
   ``M = sum R x (f_A + f_I) + m_A`` over the section and lumped mass sample points, the
   aerodynamic line loads (moved to the elastic axis) and the carried bodies, by
   :meth:`workbench.aircraft.beam.Beam.root_load_function` (at the modal state through
-  :meth:`workbench.aircraft.beam.ModalBeam.root_loads`; at zero deformation for a rigid wing).
+  :meth:`workbench.aircraft.modal_beam.ModalBeam.root_loads`; at zero deformation for a rigid wing).
 """
 from __future__ import annotations
 
@@ -53,7 +53,8 @@ from workbench.aircraft.beam import Beam
 from workbench.aircraft.beam_element import GAUSS_POINTS, GAUSS_WEIGHTS, hermite, torsion_shape
 from workbench.aircraft.modal_beam import ModalBeam
 from workbench.aircraft.beam_data import BEAM_LENGTH_RANGE, BeamData, LumpedMass, beam_data_from_mapping
-from workbench.aircraft.rotor import MAX_HARMONICS
+from workbench.aircraft.hub import RotorBody
+from workbench.aircraft.rotor_data import MAX_HARMONICS
 from workbench.aircraft.tree import Body, BodySpec, cross, rotation_matrix
 from workbench.config import as_integer, as_mapping, as_number, as_text, as_vector, check_keys, where
 from workbench.errors import ConfigError
@@ -383,7 +384,7 @@ class Wing(Body):
         ac = ctx.aircraft
         name = self.wake["rotor"]
         rotor = ac.bodies.get(name)
-        if rotor is None or not hasattr(getattr(rotor, "model", None), "inflow_velocity"):
+        if not isinstance(rotor, RotorBody) or not rotor.model.inflow_states:
             raise ConfigError(f"aero.wake.rotor {name!r} of wing {self.name!r} is not a "
                               f"blade-element rotor", self.spec.location)
         hub = ac.motions[name]
