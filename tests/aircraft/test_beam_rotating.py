@@ -2,14 +2,14 @@
 
 No reliable copy of the published tables (Wright et al. 1982; Hodges & Rutkowski 1981) was
 available, so the reference is a 16-term Legendre Rayleigh-Ritz solution of the rotating
-Euler-Bernoulli equation written in ``beam_ritz.py``; it is first checked against the
+Euler-Bernoulli equation written in ``tests/support/beam_ritz.py``; it is first checked against the
 well-known values quoted from those tables (lambda = 0: 3.5160, 22.0345, 61.6972;
 lambda = 12: 13.1702, 37.6031, 79.6145).
 """
 import numpy as np
 import pytest
 
-from beam_ritz import rotating_flap_frequencies
+from support.beam_ritz import rotating_flap_frequencies
 from workbench.aircraft.beam import uniform_beam
 
 L, m, EI = 1.5, 2.0, 30.0

@@ -1,10 +1,10 @@
 """LCTR2 model (models/lctr2.yaml): state and trim-unknown counts of Sec. 4.2.1, 4.2.3 and 4.3.1
-(see test_lctr2_support for the variants and the hover trim count without alpha and beta)."""
+(see tests/support/lctr2.py for the variants and the hover trim count without alpha and beta)."""
 import math
 
 import pytest
 
-from test_lctr2_support import KNOT, TrimCondition, TrimProblem, lctr2
+from support.lctr2 import KNOT, TrimCondition, TrimProblem, lctr2
 from workbench.aircraft.trim import trim
 
 

@@ -26,16 +26,15 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
 
 ROOT = Path(__file__).parents[2]
-sys.path.insert(0, str(ROOT / "tests" / "aircraft"))
+sys.path.insert(0, str(ROOT / "tests"))   # support.*, as pytest's pythonpath does
 
 KNOT = 1.6878098571011957
 
 
 def run(repeat: int) -> None:
-    from test_lctr2_support import lctr2
+    from support.lctr2 import lctr2
     from test_trim import point_difference
     from workbench.aircraft.trim import TrimCondition, trim
 

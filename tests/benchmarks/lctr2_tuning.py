@@ -78,9 +78,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).parents[2]
-sys.path.insert(0, str(ROOT / "tests" / "aircraft"))
+sys.path.insert(0, str(ROOT / "tests"))   # support.*, as pytest's pythonpath does
 
-import test_lctr2_support as support  # noqa: E402
+import support.lctr2 as support  # noqa: E402
 from workbench.aircraft.aircraft_data import aircraft_from_mapping  # noqa: E402
 from workbench.aircraft.linearize import linearize  # noqa: E402
 from workbench.aircraft.trim import TrimCondition, trim  # noqa: E402

@@ -2,5 +2,8 @@
 puts ``tests/`` on the path). Not tests themselves: independent references and toy models.
 
 - ``toy_analysis``: a toy :class:`workbench.control.analysis.Analysis` with analytic gain derivatives;
-- ``spec_cases``: the spec cases the gradient and spec-window tests share.
+- ``spec_cases``: the spec cases the gradient and spec-window tests share;
+- ``beam_ritz``: Rayleigh-Ritz beam frequencies, the independent reference of the beam tests;
+- ``rotors``: the uniform articulated rotor of the rotor and MBC tests;
+- ``lctr2``: the LCTR2 model variants, cached trims and linear models, mode identification.
 """

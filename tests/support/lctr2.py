@@ -1,4 +1,4 @@
-"""Shared helpers of the LCTR2 tests (no tests here): the model variants of Ch. 4.2-4.5 built from
+"""Shared helpers of the LCTR2 tests: the model variants of Ch. 4.2-4.5 built from
 models/lctr2.yaml, cached trims and linear models, mode identification, the lat/dir reduction.
 
 Variants are built from the one model file by editing its mapping before assembly:
