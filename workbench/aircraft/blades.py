@@ -23,7 +23,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from workbench.aircraft.beam_element import hermite, torsion_shape
+from workbench.aircraft.beam_element import GAUSS_WEIGHTS, local_matrices
 from workbench.aircraft.beam_modes import BeamModes
 from workbench.aircraft.modal_beam import ModalBeam
 from workbench.aircraft.blade_kinematics import precone_matrix
@@ -185,16 +185,10 @@ class ElasticBlade:
         st = data.stations
         points = []
         l = beam.element_length
-        gauss_w = np.polynomial.legendre.leggauss(8)[1] / 2.0
         for k, x in enumerate(beam.gauss_stations):
             element, eta = beam.element_of(x)
-            dofs = beam.element_dofs(element)
-            h, h1, _ = hermite(eta, l)
-            t, _ = torsion_shape(eta, l)
             rows = np.zeros((5, beam.n_dof))
-            rows[0, dofs[[0, 1, 6, 7]]], rows[1, dofs[[0, 1, 6, 7]]] = h, h1
-            rows[2, dofs[[2, 3, 8, 9]]], rows[3, dofs[[2, 3, 8, 9]]] = h, h1
-            rows[4, dofs[[4, 5, 10]]] = t
+            rows[:, beam.element_dofs(element)] = local_matrices(eta, l)[0]
             s = ca.mtimes(ca.DM(rows @ shapes), self.q)
             v, v_x, w, w_x, phi = (s[i] for i in range(5))
             pos_b = ca.vertcat(e * np.cos(bp) + x, v, w - e * np.sin(bp))
@@ -202,7 +196,7 @@ class ElasticBlade:
                                  ca.horzcat(-w_x, 0.0, 1.0))
             radius = e + x * np.cos(bp)
             points.append(BladePoint(
-                radius, l * gauss_w[k % 8], float(beam.data.at("mass_per_length", x)),
+                radius, l * GAUSS_WEIGHTS[k % GAUSS_WEIGHTS.size], float(beam.data.at("mass_per_length", x)),
                 radius >= st.r[0] - 1e-12, ca.mtimes(ca.DM(p_t), pos_b),
                 ca.mtimes(frame_b, ca.DM(p_t.T)), phi, st.at("chord", radius),
                 st.at("twist", radius), float(beam.data.at("ac_offset", x)),

@@ -50,7 +50,7 @@ import numpy as np
 
 from workbench.aircraft.airfoil import Airfoil, airfoil_from_mapping, load_airfoil_file
 from workbench.aircraft.beam import Beam
-from workbench.aircraft.beam_element import GAUSS_POINTS, GAUSS_WEIGHTS, hermite, torsion_shape
+from workbench.aircraft.beam_element import GAUSS_POINTS, GAUSS_WEIGHTS, local_matrices
 from workbench.aircraft.modal_beam import ModalBeam
 from workbench.aircraft.beam_data import BEAM_LENGTH_RANGE, BeamData, LumpedMass, beam_data_from_mapping
 from workbench.aircraft.hub import RotorBody
@@ -59,21 +59,11 @@ from workbench.aircraft.tree import Body, BodySpec, cross, rotation_matrix
 from workbench.config import as_integer, as_mapping, as_number, as_text, as_vector, check_keys, where
 from workbench.errors import ConfigError
 
-_V, _W, _PHI = (0, 1, 6, 7), (2, 3, 8, 9), (4, 5, 10)
 _AERO_FIELDS = ("lift_slope", "alpha0_deg", "CD0", "CM0", "CD90", "airfoil", "speed_of_sound",
                 "flaperon", "wake")
 _LABEL = {"flap": "beam", "lag": "chord", "torsion": "torsion"}
 _FIELDS = ("beam", "n_modes", "damping_ratio", "mirror", "mirror_of", "aero", "strain_gauges",
            "trim_harmonics")
-
-
-def _kin(eta: float, length: float) -> np.ndarray:
-    """Map of an element's 11 DOFs to ``(v, v_x, w, w_x, phi)`` (Eqns. 2.67-2.68)."""
-    h, h1, _ = hermite(eta, length)
-    t, _ = torsion_shape(eta, length)
-    kin = np.zeros((5, 11))
-    kin[0, _V], kin[1, _V], kin[2, _W], kin[3, _W], kin[4, _PHI] = h, h1, h, h1, t
-    return kin
 
 
 def mirror_dofs(n_dof: int) -> np.ndarray:
@@ -273,7 +263,7 @@ class Wing(Body):
     def _section(self, q, station: float):
         element, eta = self.beam.element_of(station)
         dofs = self.beam.element_dofs(element)
-        return ca.mtimes(ca.DM(_kin(eta, self.beam.element_length)), q[dofs])
+        return ca.mtimes(ca.DM(local_matrices(eta, self.beam.element_length)[0]), q[dofs])
 
     def _frame_vectors(self, s, station: float):
         theta = float(self.beam.data.at("twist", station)) + s[4]
