@@ -36,16 +36,12 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from workbench.aircraft.tree import cross
+
 #: Hub-motion input layout (non-rotating shaft axes): velocity (m/s), angular velocity (rad/s),
 #: acceleration (m/s^2), angular acceleration (rad/s^2), gravity (m/s^2).
 HUB_MOTION = ("u_h", "v_h", "w_h", "p_h", "q_h", "r_h", "ax_h", "ay_h", "az_h",
               "pdot_h", "qdot_h", "rdot_h", "g_x", "g_y", "g_z")
-
-
-def cross(a, b):
-    """Cross product of two 3-vectors (CasADi or numpy)."""
-    return ca.vertcat(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                      a[0] * b[1] - a[1] * b[0])
 
 
 def rotating_from_nonrotating(psi, direction: int = 1):

@@ -52,8 +52,8 @@ import numpy as np
 from workbench.aircraft import inflow as pitt_peters
 from workbench.aircraft.airfoil import analytic_airfoil
 from workbench.aircraft.blade_aerodynamics import section_airloads, tip_loss_factor
-from workbench.aircraft.blade_kinematics import (HUB_MOTION, cross, hub_motion_in_rotating,
-                                                 point_kinematics, rotating_from_nonrotating)
+from workbench.aircraft.blade_kinematics import (HUB_MOTION, hub_motion_in_rotating, point_kinematics,
+                                                 rotating_from_nonrotating)
 from workbench.aircraft.blades import ElasticBlade, RigidFlapBlade
 from workbench.aircraft.harmonic_balance import TrimResult, fourier_basis_at
 from workbench.aircraft.jacobians import Jacobians
@@ -61,6 +61,7 @@ from workbench.aircraft.linearize import OperatingPoint, azimuth_models
 from workbench.aircraft.mbc import mbc_coordinate_names, place_blade_transform
 from workbench.aircraft.rotor_data import INFLOW_MODELS, ROOTS, RotorData, rotor_from_mapping
 from workbench.aircraft.rotor_trim import RotorTrimProblem
+from workbench.aircraft.tree import cross
 from workbench.config import load_yaml
 from workbench.errors import ConfigError, ModelError, TrimError
 from workbench.lti.linear_model import LinearModel
