@@ -1,30 +1,8 @@
 """XV-15 model (models/xv15.yaml) against Sec. 4.1.1 (27 states, 28 trim unknowns with rigid
-wings and one blade mode) and the GTRS hover trim.
-
-Reference (the figures of workbench issue 10, from the GTRS simulation of the XV-15: NASA
-CR-166536, Ferguson, "A Mathematical Model for Real Time Flight Simulation of a Generic
-Tilt-Rotor Aircraft", 1988, and its predecessor CR-114614; the report itself could not be read
-by this session): hover trim thrust about 7,330 lb per rotor at 13,000 lb, pitch attitude about
-1.1 deg nose up. Asked: thrust within 5 %, attitude within 1 deg.
-
-* Thrust: 2 x 7,330 - 13,000 = 1,660 lb is the GTRS download (11.3 % of the thrust). Our rigid
-  wings carry the rotor-wake download physically (workbench.aircraft.wing: the rotor's trimmed
-  inflow at the wing, vortex-cylinder factor 1.352 at 4.7 ft below the disk, NACA 64A223
-  broadside drag 1.98, over the 5.63 ft x 11 ft of each panel between the disk edge and the
-  nacelle side); nothing is fitted to 7,330. The model trims at 7,332 lb per rotor, a download
-  of 1,663 lb, 11.3 % of the thrust (12.8 % of the weight). Published XV-15-class hover
-  download is about 10-15 % of the thrust (Felker & Light, "Aerodynamic Interactions Between
-  a Rotor and Wing in Hover", JAHS 33(2), 1988; McCroskey et al., "Rotor-wing interactions in
-  hover", NASA TM-86789; quoted from memory, not re-read). The closeness to 7,330 is partly
-  luck: the panel length (nacelle about 3 ft wide, [C]) moves it by 1.3 % per foot.
-* Attitude: the download acts behind the conversion axis (the panels are swept forward from
-  the pivot at the tip and the broadside centre of pressure is at mid chord), so with the CG
-  under the conversion axis the aircraft hangs nose up from its hubs: 1.85 deg against the
-  GTRS 1.1 deg. The dominant uncertainty is the CG station relative to the mast, about 7 deg
-  of attitude per foot (1 in of CG is 0.6 deg; the GTRS CG station was not available), then
-  the hub spring (5,000 ft lb/rad per blade [C]; three times stiffer gives 0.25 deg less).
-  A closed-form pendulum balance of the download moment about the hubs gives 1.69 deg
-  (test_attitude_is_the_pendulum_balance_of_the_download_moment).
+wings and one blade mode) and the GTRS hover trim (NASA CR-166536): thrust about 7,330 lb per
+rotor at 13,000 lb within 5 %, pitch attitude about 1.1 deg nose up within 1 deg, and the
+attitude against a closed-form pendulum balance of the download moment about the hubs.
+Where the download and the attitude come from, and their uncertainties: docs/validation_xv15.md.
 """
 from pathlib import Path
 
