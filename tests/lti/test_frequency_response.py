@@ -100,3 +100,35 @@ def test_decoupled_blocks_mix_modal_and_schur():
     s = 1j * W
     want = 1.0 / (s + 1.0) ** 2 + 1.0 / (s ** 2 + 2 * 0.02 * 16.6 * s + 16.6 ** 2)
     np.testing.assert_allclose(resp.evaluate(W)[:, 0, 0], want, rtol=1e-11)
+
+
+def test_controller_of_independent_filters_reaches_only_its_own_channels():
+    """A controller-like model of independent filters (first-order lags, a lightly damped
+    notch-like mode, a defective critically damped block), each seeing one input and driving one
+    output, with feedthrough elsewhere: the modal residue table and the Schur blocks restricted
+    to the channels they reach must give python-control's response, with the unreached entries
+    exactly the feedthrough (zero or D), at single frequencies as on a grid."""
+    from scipy.linalg import block_diag
+
+    lag1, lag2 = np.array([[-3.0]]), np.array([[-0.7]])
+    mode = np.array([[0.0, 1.0], [-12.0 ** 2, -2 * 0.03 * 12.0]])
+    jordan = np.array([[-2.0, 1.0], [0.0, -2.0]])
+    A = block_diag(lag1, mode, jordan, lag2)
+    n, p, m = A.shape[0], 5, 4
+    B = np.zeros((n, m))
+    C = np.zeros((p, n))
+    B[0, 2], C[4, 0] = 3.0, 1.0            # lag1: input 2 -> output 4
+    B[2, 0], C[1, 1] = 1.0, 50.0           # mode: input 0 -> output 1
+    B[4, 3], C[0, 3] = 1.0, 4.0            # jordan: input 3 -> output 0
+    B[5, 2], C[2, 5] = 2.0, -1.0           # lag2: input 2 -> output 2
+    D = np.zeros((p, m))
+    D[3, 1], D[1, 0] = 1.5, -0.25
+    model = LinearModel(A, B, C, D)
+    resp = FrequencyResponder(A, B, C, D)
+    assert resp.method == "modal+schur"
+    reached = np.zeros((p, m), dtype=bool)
+    reached[4, 2] = reached[1, 0] = reached[0, 3] = reached[2, 2] = True
+    for w in (W, np.array([12.0]), np.array([0.3, 7.0])):
+        got = resp.evaluate(w)
+        np.testing.assert_allclose(got, _reference(model, w), rtol=1e-11, atol=1e-13)
+        np.testing.assert_array_equal(got[:, ~reached], np.broadcast_to(D[~reached], (len(w), (~reached).sum())))

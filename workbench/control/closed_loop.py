@@ -135,7 +135,7 @@ class GainLFT:
             cache.move_to_end(key)
             return hit
         ic = self.interconnection
-        cf = self._controller_response(w)
+        cf = ic.controller.freqresp(w)
         G = ic.plant_part.freqresp(w)
         nE, nV = len(ic.inputs), len(ic.gain_outputs)
         nO, nZ = len(ic.outputs), len(ic.gain_inputs)
@@ -148,26 +148,6 @@ class GainLFT:
         if len(cache) > (LARGE_GRIDS_KEPT if cache is self._grid_cache else SMALL_GRIDS_KEPT):
             cache.popitem(last=False)
         return blocks
-
-    def _controller_response(self, w: np.ndarray) -> np.ndarray:
-        """Frequency response of the fixed controller part ``Cf`` at ``w`` (rad/s).
-
-        At one or two frequencies (root refinement, the crossing points) ``C (jwI - A)^-1 B + D``
-        by an LU solve: the Schur back-substitution of :meth:`LinearModel.freqresp` costs a
-        Python loop over the controller's states per call, four times the solve there; the same
-        quantity (backward-stable, roundoff-level differences). Longer grids use the
-        factorised :meth:`LinearModel.freqresp`.
-        """
-        cf = self.interconnection.controller
-        n = cf.n_states
-        if len(w) > 2:
-            # a batched LU per frequency loses to the factorised evaluation beyond a few points
-            return cf.freqresp(w)
-        D = np.broadcast_to(cf.D.astype(complex), (len(w),) + cf.D.shape)
-        if n == 0:
-            return D.copy()
-        M = (1j * w)[:, None, None] * np.eye(n)[None] - cf.A[None]
-        return cf.C[None] @ np.linalg.solve(M, np.broadcast_to(cf.B, (len(w),) + cf.B.shape)) + D
 
     # ------------------------------------------------------------------ state space
     def _ss_parts(self):
@@ -270,8 +250,8 @@ class GainLFT:
 class DesignAnalysis:
     """A design evaluated at one free-gain vector; implements ``workbench.control.analysis.Analysis``.
 
-    Closed-loop transfers are cached per frequency grid and loop configuration, so asking for
-    several paths on one grid costs one ``m x m`` batched inverse per configuration.
+    The loop matrix ``I - S22 Gamma`` is cached per frequency grid and loop configuration; each
+    path is then one batched ``m x m`` solve (two with the gradient).
 
     Parameters
     ----------
@@ -307,7 +287,7 @@ class DesignAnalysis:
         return self.architecture.axes()
 
     def _closed(self, w, loops, axis):
-        """``(Sigma(jw) blocks, gamma, (I - S22 Gamma)^-1, mask)`` of one loop configuration."""
+        """``(Sigma(jw) blocks, gamma, I - S22 Gamma, mask)`` of one loop configuration."""
         key = (w.tobytes(), loops, axis)
         # scan grids and refinement points in separate caches (see GainLFT.frequency_blocks)
         cache = self._cache if len(w) >= LARGE_GRID_POINTS else self._small_cache
@@ -317,8 +297,8 @@ class DesignAnalysis:
             mask = self.lft.loop_mask(loops, axis)
             gamma = mask * self._gamma
             m = len(gamma)
-            X = np.linalg.inv(np.eye(m)[None] - S["S22"] * gamma[None, None, :])
-            hit = (S, gamma, X, mask)
+            loop = np.eye(m)[None] - S["S22"] * gamma[None, None, :]
+            hit = (S, gamma, loop, mask)
             if len(cache) > (LARGE_CONFIGURATIONS_KEPT if cache is self._cache else SMALL_CONFIGURATIONS_KEPT):
                 cache.clear()
             cache[key] = hit
@@ -331,6 +311,10 @@ class DesignAnalysis:
         drives every axis' CETI filter, "turbulence inputs excite all the axes simultaneously",
         Sec. 6.5); ``"<strain>@<axis>"`` selects one axis' channel. ``turbulence_actuator`` gives
         the actuator position (in per unit noise); its rate is ``jw`` times it.
+
+        One path needs one column of ``(I - S22 Gamma)^-1 S21`` and, for the gradient, one row of
+        ``S12 Gamma (I - S22 Gamma)^-1``: two batched LU solves with one right-hand side each,
+        not the inverse (a third of the work, and backward stable).
         """
         w = np.atleast_1d(np.asarray(w, dtype=float))
         o, i, sign, loops = self.lft.interconnection.path(kind, axis)
@@ -340,14 +324,15 @@ class DesignAnalysis:
             S = self.lft.frequency_blocks(w)
             value = S["S11"][:, o, i].copy()
             return Response(w, value, np.zeros((len(w), nf), dtype=complex) if gradient else None, name)
-        S, gamma, X, mask = self._closed(w, loops, axis if loops != "full" else None)
+        S, gamma, loop, mask = self._closed(w, loops, axis if loops != "full" else None)
         s12g = S["S12"][:, o, :] * gamma[None, :]
-        q = (X @ S["S21"][:, :, i, None])[:, :, 0]
+        q = np.linalg.solve(loop, S["S21"][:, :, i, None])[:, :, 0]
         value = sign * (S["S11"][:, o, i] + np.einsum("km,km->k", s12g, q))
         grad = None
         if gradient:
-            # P row = S12 (I - Gamma S22)^-1 = S12 + S12 Gamma X S22
-            p = S["S12"][:, o, :] + ((s12g[:, None, :] @ X) @ S["S22"])[:, 0, :]
+            # P row = S12 (I - Gamma S22)^-1 = S12 + (S12 Gamma (I - S22 Gamma)^-1) S22
+            row = np.linalg.solve(loop.transpose(0, 2, 1), s12g[:, :, None])[:, :, 0]
+            p = S["S12"][:, o, :] + (row[:, None, :] @ S["S22"])[:, 0, :]
             grad = sign * ((p * q) @ (mask[:, None] * self.lft.gain_map))
         return Response(w, value, grad, name)
 

@@ -5,13 +5,16 @@ methods chosen per model and verified:
 
 ``"modal"``
     Eigendecomposition ``A = V diag(lambda) V^-1`` once, then
-    ``G(jw) = (C V) diag(1/(jw - lambda)) (V^-1 B) + D`` for every frequency in one vectorised
-    product: O(n p m) per frequency. Its error grows with the condition number of ``V``, so it
-    is used only when ``cond(V)`` is small and a direct solve at check frequencies agrees.
+    ``G(jw) = sum_j R_j / (jw - lambda_j) + D`` with the residues ``R_j = (C V)[:, j] (V^-1 B)[j, :]``
+    tabulated once for the output/input pairs some mode reaches: one ``(nw, n) x (n, pairs)``
+    matrix product per call, O(n pairs) per frequency. Its error grows with the condition number
+    of ``V``, so it is used only when ``cond(V)`` is small and a direct solve at check
+    frequencies agrees.
 ``"schur"``
     Complex Schur form ``A = Z T Z^H`` (backward stable for any ``A``, defective or not), then a
     back-substitution of the upper-triangular ``(jw I - T) X = Z^H B`` vectorised across all
-    frequencies: O(n^2 m) per frequency, with a Python loop of only ``n`` steps.
+    frequencies: O(n^2 m) per frequency, with a Python loop of only ``n`` steps (restricted to
+    the outputs and inputs the block reaches).
 
 Under ``"auto"`` the state matrix is first split into its decoupled blocks (connected components
 of its sparsity pattern: a controller made of independent filters, separate axes) and each block
@@ -35,6 +38,9 @@ MODAL_CONDITION_LIMIT = 1e5
 SMALL_BLOCK = 24
 #: Relative disagreement with a direct solve at the check frequencies that rejects a method.
 VERIFY_TOLERANCE = 1e-10
+#: Largest residue table (modes x nonzero output/input pairs, complex entries) the modal method
+#: keeps; beyond it the response is formed as ``(C V) diag(.) (V^-1 B)`` per frequency.
+MAX_RESIDUE_ENTRIES = 1_000_000
 
 
 def _direct(A, B, C, D, s):
@@ -73,6 +79,7 @@ class FrequencyResponder:
         self._lam = np.zeros(0, dtype=complex)
         self._CV = np.zeros((self.C.shape[0], 0), dtype=complex)
         self._ViB = np.zeros((0, self.B.shape[1]), dtype=complex)
+        self._residues = None
         if n == 0:
             self.method = "static"
             return
@@ -102,11 +109,30 @@ class FrequencyResponder:
             self._ViB = np.vstack(ViBs)
         self.method = ("modal" if not self._schur_parts else
                        "schur" if not lams else "modal+schur")
+        self._residues = self._residue_table()
         if method == "auto" and lams and not self._verified():
             self._lam = self._lam[:0]
             self._CV, self._ViB = self._CV[:, :0], self._ViB[:0]
+            self._residues = None
             self._schur_parts = [_schur_part(self.A, self.B, self.C)]
             self.method = "schur"
+
+    def _residue_table(self):
+        """``(flat indices, R)`` with ``R[j, k] = (C V)[p, j] (V^-1 B)[j, q]`` for the output/input
+        pairs ``(p, q)`` (flat index ``k``) any mode reaches, or None when too large.
+
+        A controller of independent filters reaches few of its output/input pairs (the 50-state
+        controller of the full-order LCTR2 design: 78 of 3127), so the modal sum
+        ``sum_j R[j] / (jw - lambda_j)`` is one small matrix product per call, with no per-frequency
+        ``(p, n) x (n, m)`` product.
+        """
+        n = len(self._lam)
+        p, m = self._CV.shape[0], self._ViB.shape[1]
+        if n == 0 or n * p * m > MAX_RESIDUE_ENTRIES:
+            return None
+        full = (self._CV[:, :, None] * self._ViB[None, :, :]).transpose(1, 0, 2).reshape(n, p * m)
+        reached = np.flatnonzero(np.any(full != 0, axis=0))
+        return reached, np.ascontiguousarray(full[:, reached])
 
     def _verified(self) -> bool:
         scale = max(1.0, float(np.max(np.abs(np.linalg.eigvals(self.A)))) if len(self._lam) < self.A.shape[0]
@@ -138,10 +164,16 @@ class FrequencyResponder:
         out = np.broadcast_to(self.D.astype(complex), (len(w),) + self.D.shape).copy()
         if len(self._lam):
             inv = 1.0 / (s[:, None] - self._lam[None, :])
-            # (nw, p, n) @ (n, m): one batched matrix product over all frequencies
-            out += (self._CV[None, :, :] * inv[:, None, :]) @ self._ViB
-        for T, ZhB, CZ in self._schur_parts:
-            out += _schur_evaluate(T, ZhB, CZ, s)
+            if self._residues is not None:
+                reached, R = self._residues
+                flat = out.reshape(len(w), -1)
+                flat[:, reached] += inv @ R
+            else:
+                # (nw, p, n) @ (n, m): one batched matrix product over all frequencies
+                out += (self._CV[None, :, :] * inv[:, None, :]) @ self._ViB
+        for T, ZhB, CZ, rows, cols in self._schur_parts:
+            if rows.size and cols.size:
+                out[:, rows[:, None], cols] += _schur_evaluate(T, ZhB, CZ, s)
         return out
 
 
@@ -171,8 +203,14 @@ def _modal_part(A, B, C, force=False):
 
 
 def _schur_part(A, B, C):
+    """``(T, Z^H B, C Z, rows, cols)`` of the complex Schur form, restricted to the outputs
+    ``rows`` and inputs ``cols`` the block reaches (a filter of a controller drives few of its
+    outputs: the rest of the product would add exact zeros)."""
     T, Z = sla.schur(A.astype(complex), output="complex")
-    return T, Z.conj().T @ B, C @ Z
+    ZhB, CZ = Z.conj().T @ B, C @ Z
+    rows = np.flatnonzero(np.any(CZ != 0, axis=1))
+    cols = np.flatnonzero(np.any(ZhB != 0, axis=0))
+    return T, np.ascontiguousarray(ZhB[:, cols]), np.ascontiguousarray(CZ[rows]), rows, cols
 
 
 def _schur_evaluate(T, ZhB, CZ, s):
