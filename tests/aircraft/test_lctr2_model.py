@@ -5,6 +5,7 @@ import math
 import pytest
 
 from support.lctr2 import KNOT, TrimCondition, TrimProblem, lctr2
+from support.trims import assert_same_trim
 from workbench.aircraft.trim import trim
 
 
@@ -58,8 +59,6 @@ def test_blade_one_trim_equals_the_every_blade_trim(nacelles, speed_kt):
     the redundancy that makes them equal: in the every-blade trim blade b's harmonic k is blade
     1's rotated by k * 2 pi (b - 1) / 4. 15 kt, not 40: the LCTR2 model has no trim beyond about
     20 kt on either path (tests/benchmarks/bench_trim.py)."""
-    from test_trim import assert_same_trim
-
     aircraft = lctr2(3, nacelles)
     condition = TrimCondition(speed=speed_kt * KNOT)
     every = trim(aircraft, condition, blades="all", tol=1e-11)

@@ -5,7 +5,7 @@ modes and fixed nacelles (59 states), with pinned nacelles (63 states) and at 15
 it trims the same aircraft with ``blades="all"`` (130/132/134 unknowns, the residual at all
 ``N_psi`` azimuths) and ``blades="one"`` (46/48/50 unknowns, the residual at ``N_psi / N_b``
 azimuths), in the same run and the same process, and prints the wall times, the ratio and the
-differences of the two operating points (``point_difference`` of tests/aircraft/test_trim.py:
+differences of the two operating points (``point_difference`` of tests/support/trims.py:
 relative over the quantities that are not round-off zeros, absolute in units of the natural
 scale over the others).
 
@@ -35,7 +35,7 @@ KNOT = 1.6878098571011957
 
 def run(repeat: int) -> None:
     from support.lctr2 import lctr2
-    from test_trim import point_difference
+    from support.trims import point_difference
     from workbench.aircraft.trim import TrimCondition, trim
 
     cases = [("LCTR2 hover, 59 states", (3, False), 0.0),

@@ -94,6 +94,24 @@ def test_append_many_is_the_block_diagonal_and_python_control_append():
         models[0].append(models[1], models[0])
 
 
+def test_add_outputs_rows_and_shapes():
+    """Added outputs are ``C x + D u`` rows (frequency response of the new row equals C (jwI-A)^-1 B
+    + D); no names adds nothing (a model file's ``outputs: {}``, found by the slow fuzz test);
+    rows of the wrong size are a located ModelError, not a numpy error."""
+    from workbench.errors import ModelError
+
+    g = _random_model(3, 2, 1, 7, "g")
+    c, d = np.array([1.0, -2.0, 0.5]), np.array([0.3, 0.0])
+    out = g.add_outputs(["z"], c, d)
+    direct = np.array([c @ np.linalg.solve(1j * w * np.eye(3) - g.A, g.B) + d for w in W])
+    np.testing.assert_allclose(out.freqresp(W)[:, -1, :], direct, rtol=1e-12, atol=1e-14)
+    same = g.add_outputs([], np.zeros((0, 3)))
+    assert same.outputs == g.outputs and same.C.shape == g.C.shape
+    assert g.add_outputs([], []).outputs == g.outputs
+    with pytest.raises(ModelError, match="expected"):
+        g.add_outputs(["z"], [1.0, 2.0])
+
+
 def test_connect_closes_named_loop():
     # plant 1/(s+1) with unit negative feedback: closed loop 1/(s+2)
     plant = LinearModel([[-1.0]], [[1.0]], [[1.0]], states=["x"], inputs=["u"], outputs=["y"])

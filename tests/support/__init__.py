@@ -5,5 +5,6 @@ puts ``tests/`` on the path). Not tests themselves: independent references and t
 - ``spec_cases``: the spec cases the gradient and spec-window tests share;
 - ``beam_ritz``: Rayleigh-Ritz beam frequencies, the independent reference of the beam tests;
 - ``rotors``: the uniform articulated rotor of the rotor and MBC tests;
-- ``lctr2``: the LCTR2 model variants, cached trims and linear models, mode identification.
+- ``lctr2``: the LCTR2 model variants, cached trims and linear models, mode identification;
+- ``trims``: two trims of one aircraft compared at the natural scale of each quantity.
 """

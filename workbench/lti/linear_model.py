@@ -330,9 +330,35 @@ class LinearModel:
 
     def add_outputs(self, names: Sequence[str], C, D=None, units: Mapping[str, str] | None = None
                     ) -> "LinearModel":
-        """A copy with extra output rows ``y_new = C x + D u`` appended."""
-        C = np.atleast_2d(np.asarray(C, dtype=float))
-        D = np.zeros((C.shape[0], self.n_inputs)) if D is None else np.atleast_2d(np.asarray(D, dtype=float))
+        """A copy with extra output rows ``y_new = C x + D u`` appended.
+
+        Parameters
+        ----------
+        names : sequence of str
+            The new outputs (none: the model unchanged).
+        C : array_like, shape (len(names), n_states)
+            Their state rows.
+        D : array_like, shape (len(names), n_inputs), optional
+            Their input rows (default zero).
+        units : mapping, optional
+            Units of the new outputs.
+
+        Raises
+        ------
+        ModelError
+            ``C`` or ``D`` does not have one row per name and one column per state or input.
+        """
+        names = list(names)
+        shapes = {"C": (len(names), self.n_states), "D": (len(names), self.n_inputs)}
+        rows = {"C": C, "D": np.zeros(shapes["D"]) if D is None else D}
+        for key, value in rows.items():
+            value = np.asarray(value, dtype=float)
+            if value.size != shapes[key][0] * shapes[key][1] or (value.ndim == 2 and value.shape != shapes[key]):
+                raise ModelError(f"{key} of the added outputs has shape {value.shape}, expected {shapes[key]} "
+                                 f"(one row per output, one column per {'state' if key == 'C' else 'input'})",
+                                 f"model {self.name!r}")
+            rows[key] = value.reshape(shapes[key])
+        C, D = rows["C"], rows["D"]
         return self.replace(C=np.vstack([self.C, C]), D=np.vstack([self.D, D]),
                             outputs=list(self.outputs) + list(names),
                             units={**self.units, **(units or {})})
