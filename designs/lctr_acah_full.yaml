@@ -40,7 +40,7 @@
 # the integrator u/nacelle ~ -32/s (gain -3200, 100 s) with the ACAH loops closed. PID with
 # integral ratio crossover/5 (Sec. 6.1.7.1); notches on the rate feedback (Eqn 6.4) at the coupled
 # wing modes of the plant the control laws see (nacelle loops closed; structural_modes of
-# tests/aircraft/test_lctr2_support.py, models/lctr2.yaml of commit 12af728): antisym beam 16.5
+# tests/support/lctr2.py, then test_lctr2_support.py; models/lctr2.yaml of commit 12af728): antisym beam 16.5
 # (p), antisym chord 14.5 (r), sym chord 11.6 (q), sym beam 9.8 rad/s (hdot); on the current
 # model (63 states, nacelle loops open) 16.56 / 14.45 / 11.60 / 9.63, within 2 % of the notches,
 # kept; structural PI feedback (ratio 10, Eqn 6.7) on the modal
