@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import scipy.optimize
 
-from support.beam_ritz import flap_torsion_frequencies
+from tests.support.beam_ritz import flap_torsion_frequencies
 from workbench.aircraft.beam import uniform_beam
 from workbench.aircraft.beam_data import LumpedMass
 

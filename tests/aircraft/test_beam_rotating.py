@@ -9,7 +9,7 @@ lambda = 12: 13.1702, 37.6031, 79.6145).
 import numpy as np
 import pytest
 
-from support.beam_ritz import rotating_flap_frequencies
+from tests.support.beam_ritz import rotating_flap_frequencies
 from workbench.aircraft.beam import uniform_beam
 
 L, m, EI = 1.5, 2.0, 30.0

@@ -18,7 +18,7 @@ why, with the multi-body identity that the dissertation's own Eqns 5.34 and 5.37
 import numpy as np
 import pytest
 
-from support.lctr2 import (hover_model, hover_trim, latdir_reduced, latdir_rigid, lctr2,
+from tests.support.lctr2 import (hover_model, hover_trim, latdir_reduced, latdir_rigid, lctr2,
                                 lctr2_document)
 from workbench.lti.published import load_model
 

@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from support.lctr2 import KNOT, TrimCondition, TrimProblem, lctr2
-from support.trims import assert_same_trim
+from tests.support.lctr2 import KNOT, TrimCondition, TrimProblem, lctr2
+from tests.support.trims import assert_same_trim
 from workbench.aircraft.trim import trim
 
 

@@ -5,7 +5,7 @@ validation model of Sec. 4.2.2), and the beam-theory roll coupling of Eqns 5.53-
 import numpy as np
 import pytest
 
-from support.lctr2 import RADIUS, TIP_ARM, hover_model, lctr2, structural_modes
+from tests.support.lctr2 import RADIUS, TIP_ARM, hover_model, lctr2, structural_modes
 
 
 def test_first_flap_frequency_is_1p44_per_rev():

@@ -4,7 +4,7 @@ wing-mode-count studies of Sec. 4.4-4.5. All on the nacelle-fixed models of Sec.
 import numpy as np
 import pytest
 
-from support.lctr2 import hover_model, structural_modes
+from tests.support.lctr2 import hover_model, structural_modes
 from workbench.lti.published import load_model
 
 LOW = np.logspace(-1, np.log10(5.0), 40)          # rad/s, "below 5 rad/s"

@@ -8,7 +8,7 @@ import pytest
 
 from workbench.aircraft.mbc import blade_basis, mbc_inverse, mbc_labels, mbc_matrices
 
-from support.rotors import articulated
+from tests.support.rotors import articulated
 
 
 @pytest.mark.parametrize("n_blades", [2, 3, 4, 5])

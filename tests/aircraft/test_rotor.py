@@ -11,7 +11,7 @@ from workbench.aircraft.beam import uniform_beam
 from workbench.aircraft.rotor import Rotor
 from workbench.aircraft.rotor_data import RotorData, uniform_stations
 
-from support.rotors import CHORD, LIFT_SLOPE, MASS, OMEGA, RADIUS, RHO, TWIST, articulated
+from tests.support.rotors import CHORD, LIFT_SLOPE, MASS, OMEGA, RADIUS, RHO, TWIST, articulated
 
 
 @pytest.fixture(scope="module")

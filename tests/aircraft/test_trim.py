@@ -10,7 +10,7 @@ from workbench.aircraft.tree import rotation_matrix
 from workbench.config import loads_yaml
 from workbench.errors import TrimError
 
-from support.trims import assert_same_trim
+from tests.support.trims import assert_same_trim
 
 EXAMPLES = Path(__file__).parents[2] / "models" / "examples"
 G = 9.80665

@@ -25,7 +25,7 @@ the load), whole set with exact gradients, this protocol, side by side: lat/dir 
 and 275 -> 112 ms. (The script before this change reused one analysis for every repetition and
 timed 500-750 ms for 6139412 on the lat/dir design.)
 
-Run: ``python tests/benchmarks/bench_specs.py [--repeat N] [--baseline REV] [--no-fd]``.
+Run from the repository root: ``python -m tests.benchmarks.bench_specs [--repeat N] [--baseline REV] [--no-fd]``.
 """
 from __future__ import annotations
 
@@ -42,12 +42,10 @@ import numpy as np
 
 HERE = Path(__file__).resolve()
 ROOT = Path(os.environ.get("BENCH_SPECS_ROOT", HERE.parents[2]))
-# the toy plant is a test helper of this checkout (tests/support), also when timing another revision
-sys.path.insert(0, str(HERE.parents[1]))
 
 
 def flexible_latdir_architecture(n_extra_modes=47):
-    from support.toy_analysis import latdir_toy
+    from tests.support.toy_analysis import latdir_toy
     from workbench.config import load_yaml
     from workbench.design import architecture_from_sections
 
@@ -119,9 +117,12 @@ def baseline(rev, repeat, fd):
         archive = subprocess.run(["git", "-C", str(HERE.parents[2]), "archive", rev, *paths],
                                  check=True, capture_output=True).stdout
         subprocess.run(["tar", "-x", "-C", tmp], input=archive, check=True)
-        env = dict(os.environ, PYTHONPATH=tmp, BENCH_SPECS_ROOT=tmp)
-        args = [sys.executable, str(HERE), "--json", "--repeat", str(repeat)] + ([] if fd else ["--no-fd"])
-        proc = subprocess.run(args, env=env, capture_output=True, text=True, check=True)
+        # run in the extracted tree (its workbench first on the path); this checkout's tests
+        # package (the toy plant and this script) comes after it
+        env = dict(os.environ, PYTHONPATH=str(HERE.parents[2]), BENCH_SPECS_ROOT=tmp)
+        args = [sys.executable, "-m", "tests.benchmarks.bench_specs", "--json", "--repeat", str(repeat)]
+        proc = subprocess.run(args + ([] if fd else ["--no-fd"]), env=env, cwd=tmp, capture_output=True,
+                              text=True, check=True)
         return json.loads(proc.stdout.strip().splitlines()[-1])
 
 

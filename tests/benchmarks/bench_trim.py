@@ -1,6 +1,6 @@
 """Harmonic-balance trim: every blade's harmonics vs blade 1's (Sec. 3.4.2), side by side.
 
-Run: ``python tests/benchmarks/bench_trim.py [--repeat N]``. For the LCTR2 hover with three wing
+Run from the repository root: ``python -m tests.benchmarks.bench_trim [--repeat N]``. For the LCTR2 hover with three wing
 modes and fixed nacelles (59 states), with pinned nacelles (63 states) and at 15 kt (63 states)
 it trims the same aircraft with ``blades="all"`` (130/132/134 unknowns, the residual at all
 ``N_psi`` azimuths) and ``blades="one"`` (46/48/50 unknowns, the residual at ``N_psi / N_b``
@@ -22,20 +22,18 @@ ratio compares the trims and not the first-call set-up; ``first call`` is what a
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
 
 ROOT = Path(__file__).parents[2]
-sys.path.insert(0, str(ROOT / "tests"))   # support.*, as pytest's pythonpath does
 
 KNOT = 1.6878098571011957
 
 
 def run(repeat: int) -> None:
-    from support.lctr2 import lctr2
-    from support.trims import point_difference
+    from tests.support.lctr2 import lctr2
+    from tests.support.trims import point_difference
     from workbench.aircraft.trim import TrimCondition, trim
 
     cases = [("LCTR2 hover, 59 states", (3, False), 0.0),

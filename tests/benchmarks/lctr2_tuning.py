@@ -1,6 +1,6 @@
 """Parametric study of the chosen ([C]) LCTR2 mass and stiffness data (models/lctr2.yaml).
 
-Run: ``python tests/benchmarks/lctr2_tuning.py [--point k=v ...] [--no-retune] [--modes-only]``
+Run from the repository root: ``python -m tests.benchmarks.lctr2_tuning [--point k=v ...] [--no-retune] [--modes-only]``
 (no overrides: the model file as it is). Deterministic (no random numbers): each point is
 evaluated on the real model (trim + linearize of the 59-, 47- and 55-state variants, ~1-3 min).
 
@@ -71,16 +71,13 @@ from __future__ import annotations
 import argparse
 import copy
 import math
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
 ROOT = Path(__file__).parents[2]
-sys.path.insert(0, str(ROOT / "tests"))   # support.*, as pytest's pythonpath does
-
-import support.lctr2 as support  # noqa: E402
+import tests.support.lctr2 as support  # noqa: E402
 from workbench.aircraft.aircraft_data import aircraft_from_mapping  # noqa: E402
 from workbench.aircraft.linearize import linearize  # noqa: E402
 from workbench.aircraft.trim import TrimCondition, trim  # noqa: E402

@@ -17,8 +17,8 @@ from workbench.report import plots as P
 from workbench.report.spec_windows import draw_spec_window, level_bar, spec_window
 from workbench.specs.nichols import nichols_gauge
 
-from support.spec_cases import CASES, make
-from support.toy_analysis import LATDIR_GAINS, ToyAnalysis, latdir_toy
+from tests.support.spec_cases import CASES, make
+from tests.support.toy_analysis import LATDIR_GAINS, ToyAnalysis, latdir_toy
 
 ROOT = Path(__file__).resolve().parents[2]
 

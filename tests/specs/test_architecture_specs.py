@@ -6,7 +6,7 @@ import pytest
 from workbench.design import load_design
 from workbench.design.spec_sets import load_spec_set, repo_root
 
-from support.toy_analysis import central_difference
+from tests.support.toy_analysis import central_difference
 
 DESIGNS = repo_root() / "designs"
 

@@ -6,8 +6,8 @@ import pytest
 from workbench.control.analysis import Analysis, Response
 from workbench.specs import list_specs
 
-from support.spec_cases import CASES, make
-from support.toy_analysis import LATDIR_GAINS, ToyAnalysis, central_difference, latdir_toy, siso_toy
+from tests.support.spec_cases import CASES, make
+from tests.support.toy_analysis import LATDIR_GAINS, ToyAnalysis, central_difference, latdir_toy, siso_toy
 
 @pytest.fixture(scope="module")
 def analysis():

@@ -17,7 +17,7 @@ in the same run. Every case is re-evaluated on plants whose matrix entries are s
 The tolerance is ``SAFETY`` times the larger of the two, plus a floor (``*_FLOOR``). Checked
 across OpenBLAS kernels by ``tests/test_fresh_machine.py``. The argmax coordinates of a flat
 Nichols maximum are only defined to the zoom width and keep their own bound (``ARGMAX_RTOL``).
-Regenerate only deliberately: ``python tests/specs/test_speed_regression.py --write``.
+Regenerate only deliberately: ``python -m tests.specs.test_speed_regression --write`` (from the repository root).
 """
 from __future__ import annotations
 
@@ -82,7 +82,7 @@ def _perturbed(plant, seed):
 
 def _cases(seed=0):
     """``{case name: (specs, architecture, [gain vectors])}`` on the plants probed by ``seed``."""
-    from support.toy_analysis import latdir_toy
+    from tests.support.toy_analysis import latdir_toy
     from workbench.config import load_yaml
     from workbench.control.architecture import Architecture
     from workbench.control.gains import gain_table
@@ -244,9 +244,8 @@ def test_every_spec_value_and_gradient_unchanged(case, current, probed, referenc
 if __name__ == "__main__":
     import subprocess
 
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))   # tests/: support.*, as pytest's pythonpath does
     if "--write" not in sys.argv:
-        sys.exit("usage: python tests/specs/test_speed_regression.py --write")
+        sys.exit("usage: python -m tests.specs.test_speed_regression --write")
     commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
                             text=True).stdout.strip()
     DATA.write_text(json.dumps({"commit": commit, "cases": compute()}, indent=1) + "\n")

@@ -1,5 +1,6 @@
-"""Helpers the tests share (imported as ``support.<module>``: pyproject's pytest ``pythonpath``
-puts ``tests/`` on the path). Not tests themselves: independent references and toy models.
+"""Helpers the tests share, imported as ``tests.support.<module>`` (pytest's ``pythonpath``
+puts the repository root on the path; scripts run with ``python -m`` from there). Not tests
+themselves: independent references and toy models.
 
 - ``toy_analysis``: a toy :class:`workbench.control.analysis.Analysis` with analytic gain derivatives;
 - ``spec_cases``: the spec cases the gradient and spec-window tests share;
