@@ -11,7 +11,8 @@ is the design stage's job (:mod:`workbench.design`).
 Modules: ``blocks`` (the blocks), ``plant_fits`` (inverse plant and crossfeed fitted to the bare
 airframe), ``structural_feedback`` (Eqn 6.6, App. C's PI mode), ``architecture_definition``,
 ``gains``, ``signal_names``, ``wiring`` (blocks -> the fixed system ``Sigma``), ``closed_loop``
-(the LFT over the gains, :class:`DesignAnalysis`), ``architecture`` (the whole, realised against
+(the LFT over the gains, :class:`DesignAnalysis`), ``actuator_loop`` (that LFT in the frequency
+domain reduced to the plant inputs), ``architecture`` (the whole, realised against
 a plant), ``analysis`` (the contract with the specs), ``control_law`` (the controller, out).
 """
 from workbench.control.analysis import PATH_KINDS, Analysis, Response, eigenvalue_gradients

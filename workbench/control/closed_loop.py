@@ -38,6 +38,7 @@ from typing import TYPE_CHECKING, Mapping, Sequence
 
 import numpy as np
 
+from workbench.control.actuator_loop import ActuatorLoop, GainGraph, GridResponses, transfer_pattern
 from workbench.control.analysis import Response
 from workbench.control.gains import GainTable
 from workbench.control.wiring import GainUse, Interconnection
@@ -76,6 +77,12 @@ class GainLFT:
         Maps the free gains to the gain-table values the uses scale.
     name : str
         Design name (messages).
+    frequency_form : {"auto", "actuator", "gain"}
+        How the frequency-domain loop is closed: at the plant inputs
+        (:mod:`~workbench.control.actuator_loop`, ``n_u x n_u`` solves; possible when the gains
+        do not form a loop inside the controller, as in every wiring of
+        :mod:`~workbench.control.wiring`) or as the ``m x m`` gain loop ``I - S22 Gamma``
+        (general). ``"auto"`` takes the first when it applies.
 
     Attributes
     ----------
@@ -87,10 +94,14 @@ class GainLFT:
         Per axis, the index of its loop-break entry.
     structural : ndarray of bool, shape (m,)
         Uses in a structural feedback path.
+    frequency_form : str
+        ``"actuator"`` or ``"gain"``, the form in use.
+    gain_graph : GainGraph or None
+        Where the gains feed each other inside the controller (None: they form a loop).
     """
 
     def __init__(self, interconnection: Interconnection, uses: Sequence[GainUse], gains: GainTable,
-                 name: str = "design"):
+                 name: str = "design", frequency_form: str = "auto"):
         self.interconnection = interconnection
         self.uses = tuple(uses)
         self.name = name
@@ -106,6 +117,16 @@ class GainLFT:
                 self.gain_map[k] = u.scale * gains.J[i]
         self.structural = np.array([u.structural for u in self.uses])
         self.break_use = {u.axis: k for k, u in enumerate(self.uses) if u.beta}
+        ic = interconnection
+        nE, nO, nZ = len(ic.inputs), len(ic.outputs), len(ic.gain_inputs)
+        zv = transfer_pattern(ic.controller)[nO:nO + nZ, nE:nE + len(ic.gain_outputs)]
+        if frequency_form not in ("auto", "actuator", "gain"):
+            raise ValueError(f"unknown frequency form {frequency_form!r}")
+        self.gain_graph = GainGraph.from_pattern(zv)
+        if frequency_form == "actuator" and self.gain_graph is None:
+            raise ArchitectureError("the gains form a loop inside the controller: the closed loop "
+                                    "cannot be reduced to the plant inputs", name)
+        self.frequency_form = "gain" if frequency_form == "gain" or self.gain_graph is None else "actuator"
         self._grid_cache: OrderedDict = OrderedDict()
         self._small_grid_cache: OrderedDict = OrderedDict()
 
@@ -115,7 +136,10 @@ class GainLFT:
 
     def loop_mask(self, loops: str, axis: str | None) -> np.ndarray:
         """1 for the gain uses kept closed in loop configuration ``loops`` of ``axis`` (see
-        :class:`~workbench.control.wiring.Path`), 0 for those opened."""
+        :class:`~workbench.control.wiring.Path`), 0 for those opened (all of them for a
+        ``"fixed"`` path, which no gain reaches)."""
+        if loops == "fixed":
+            return np.zeros(len(self.uses))
         mask = np.ones(len(self.uses))
         if loops in ("broken", "broken_nostruct"):
             mask[self.break_use[axis]] = 0.0
@@ -124,10 +148,10 @@ class GainLFT:
         return mask
 
     # ------------------------------------------------------------------ frequency domain
-    def frequency_blocks(self, w: np.ndarray) -> dict[str, np.ndarray]:
-        """``Sigma(jw)`` partitioned, cached per grid: ``S11`` (external outputs per external
-        inputs), ``S12`` (per ``v``), ``S21`` (``z`` per external inputs), ``S22`` (``z`` per
-        ``v``), each of shape (len(w), rows, columns)."""
+    def frequency_blocks(self, w: np.ndarray, path=None) -> GridResponses:
+        """The controller's and the plant's responses on grid ``w`` (rad/s) split by signal
+        group (:class:`~workbench.control.actuator_loop.GridResponses`), cached per grid
+        (``path``: the ``(output, input)`` a new few-point grid is for, evaluated with it)."""
         key = w.tobytes()
         cache = self._grid_cache if len(w) >= LARGE_GRID_POINTS else self._small_grid_cache
         hit = cache.get(key)
@@ -135,19 +159,34 @@ class GainLFT:
             cache.move_to_end(key)
             return hit
         ic = self.interconnection
-        cf = ic.controller.freqresp(w)
-        G = ic.plant_part.freqresp(w)
-        nE, nV = len(ic.inputs), len(ic.gain_outputs)
-        nO, nZ = len(ic.outputs), len(ic.gain_inputs)
-        oz, ev = slice(0, nO + nZ), slice(0, nE + nV)
-        ys, us = slice(nE + nV, None), slice(nO + nZ, None)
-        sig = cf[:, oz, ev] + (cf[:, oz, ys] @ G) @ cf[:, us, ev]
-        blocks = {"S11": sig[:, :nO, :nE], "S12": np.ascontiguousarray(sig[:, :nO, nE:]),
-                  "S21": np.ascontiguousarray(sig[:, nO:, :nE]), "S22": np.ascontiguousarray(sig[:, nO:, nE:])}
-        cache[key] = blocks
+        sizes = (len(ic.inputs), len(ic.gain_outputs), len(ic.outputs), len(ic.gain_inputs))
+        hit = GridResponses(ic.controller, ic.plant_part, sizes, self.gain_graph, w,
+                            path if len(w) < LARGE_GRID_POINTS else None)
+        cache[key] = hit
         if len(cache) > (LARGE_GRIDS_KEPT if cache is self._grid_cache else SMALL_GRIDS_KEPT):
             cache.popitem(last=False)
-        return blocks
+        return hit
+
+    def sigma_blocks(self, grid: GridResponses) -> dict[str, np.ndarray]:
+        """``Sigma(jw)`` partitioned (the ``m x m`` form of the module docstring): ``S11``
+        (external outputs per external inputs), ``S12`` (per ``v``), ``S21`` (``z`` per external
+        inputs), ``S22`` (``z`` per ``v``), each of shape (len(w), rows, columns).
+
+        The plant loop is closed first, ``u = (I - C_uy G)^-1 (C_ue e + C_uv v)``; the wiring
+        never feeds a plant output to a plant input without a gain (``C_uy = 0``), so that is
+        the identity."""
+        G, b = grid.plant, grid.all_blocks()
+        right = np.concatenate([b["u_e"], b["u_v"]], axis=2)
+        if np.any(b["u_y"] != 0):
+            n_u = G.shape[2]
+            right = np.linalg.solve(np.eye(n_u)[None] - b["u_y"] @ G, right)
+        left = np.concatenate([b["o_y"], b["z_y"]], axis=1) @ G
+        top = np.concatenate([np.concatenate([b["o_e"], b["o_v"]], axis=2),
+                              np.concatenate([b["z_e"], b["z_v"]], axis=2)], axis=1)
+        sig = top + left @ right
+        nO, nE = b["o_e"].shape[1], b["o_e"].shape[2]
+        return {"S11": sig[:, :nO, :nE], "S12": np.ascontiguousarray(sig[:, :nO, nE:]),
+                "S21": np.ascontiguousarray(sig[:, nO:, :nE]), "S22": np.ascontiguousarray(sig[:, nO:, nE:])}
 
     # ------------------------------------------------------------------ state space
     def _ss_parts(self):
@@ -258,6 +297,9 @@ class DesignAnalysis:
     architecture : Architecture
     gains : array_like
         Free gains, in the order of ``architecture.gain_names``.
+    lft : GainLFT, optional
+        The LFT to evaluate (default the architecture's); e.g. one built with the other
+        ``frequency_form``, to compare the two.
 
     Raises
     ------
@@ -265,9 +307,9 @@ class DesignAnalysis:
         ``gains`` has the wrong length.
     """
 
-    def __init__(self, architecture: "Architecture", gains):
+    def __init__(self, architecture: "Architecture", gains, lft: GainLFT | None = None):
         self.architecture = architecture
-        self.lft: GainLFT = architecture.lft
+        self.lft: GainLFT = architecture.lft if lft is None else lft
         self.gain_names = architecture.gain_names
         self.gains = np.array(gains, dtype=float).reshape(-1)
         if self.gains.shape != (len(self.gain_names),):
@@ -280,25 +322,30 @@ class DesignAnalysis:
 
     def with_gains(self, gains) -> "DesignAnalysis":
         """The same design at other free-gain values."""
-        return DesignAnalysis(self.architecture, gains)
+        return DesignAnalysis(self.architecture, gains, self.lft)
 
     def axes(self):
         """Axis names."""
         return self.architecture.axes()
 
-    def _closed(self, w, loops, axis):
-        """``(Sigma(jw) blocks, gamma, I - S22 Gamma, mask)`` of one loop configuration."""
+    def _closed(self, w, loops, axis, path=None):
+        """``(grid responses, closed loop, mask)`` of one loop configuration on grid ``w``: an
+        :class:`~workbench.control.actuator_loop.ActuatorLoop`, or for the ``m x m`` form the
+        Sigma blocks, ``gamma`` and ``I - S22 Gamma``."""
         key = (w.tobytes(), loops, axis)
         # scan grids and refinement points in separate caches (see GainLFT.frequency_blocks)
         cache = self._cache if len(w) >= LARGE_GRID_POINTS else self._small_cache
         hit = cache.get(key)
         if hit is None:
-            S = self.lft.frequency_blocks(w)
+            grid = self.lft.frequency_blocks(w, path)
             mask = self.lft.loop_mask(loops, axis)
             gamma = mask * self._gamma
-            m = len(gamma)
-            loop = np.eye(m)[None] - S["S22"] * gamma[None, None, :]
-            hit = (S, gamma, loop, mask)
+            if self.lft.frequency_form == "actuator":
+                loop = ActuatorLoop(grid, gamma)
+            else:
+                S = self.lft.sigma_blocks(grid)
+                loop = (S, gamma, np.eye(len(gamma))[None] - S["S22"] * gamma[None, None, :])
+            hit = (grid, loop, mask)
             if len(cache) > (LARGE_CONFIGURATIONS_KEPT if cache is self._cache else SMALL_CONFIGURATIONS_KEPT):
                 cache.clear()
             cache[key] = hit
@@ -312,7 +359,9 @@ class DesignAnalysis:
         Sec. 6.5); ``"<strain>@<axis>"`` selects one axis' channel. ``turbulence_actuator`` gives
         the actuator position (in per unit noise); its rate is ``jw`` times it.
 
-        One path needs one column of ``(I - S22 Gamma)^-1 S21`` and, for the gradient, one row of
+        In the actuator form one path is a few products and ``n_u x n_u`` solves
+        (:meth:`ActuatorLoop.transfer`). In the ``m x m`` form it needs one column of
+        ``(I - S22 Gamma)^-1 S21`` and, for the gradient, one row of
         ``S12 Gamma (I - S22 Gamma)^-1``: two batched LU solves with one right-hand side each,
         not the inverse (a third of the work, and backward stable).
         """
@@ -321,20 +370,31 @@ class DesignAnalysis:
         name = f"{kind} {axis}"
         nf = len(self.gain_names)
         if loops == "fixed":
-            S = self.lft.frequency_blocks(w)
-            value = S["S11"][:, o, i].copy()
+            grid, loop, _ = self._closed(w, "fixed", None, (o, i))
+            value = sign * self._fixed_value(grid, loop, o, i)
             return Response(w, value, np.zeros((len(w), nf), dtype=complex) if gradient else None, name)
-        S, gamma, loop, mask = self._closed(w, loops, axis if loops != "full" else None)
-        s12g = S["S12"][:, o, :] * gamma[None, :]
-        q = np.linalg.solve(loop, S["S21"][:, :, i, None])[:, :, 0]
-        value = sign * (S["S11"][:, o, i] + np.einsum("km,km->k", s12g, q))
-        grad = None
-        if gradient:
-            # P row = S12 (I - Gamma S22)^-1 = S12 + (S12 Gamma (I - S22 Gamma)^-1) S22
-            row = np.linalg.solve(loop.transpose(0, 2, 1), s12g[:, :, None])[:, :, 0]
-            p = S["S12"][:, o, :] + (row[:, None, :] @ S["S22"])[:, 0, :]
-            grad = sign * ((p * q) @ (mask[:, None] * self.lft.gain_map))
+        grid, loop, mask = self._closed(w, loops, axis if loops != "full" else None, (o, i))
+        if isinstance(loop, ActuatorLoop):
+            value, d_gamma = loop.transfer(o, i, gradient)
+            value = sign * value
+        else:
+            S, gamma, matrix = loop
+            s12g = S["S12"][:, o, :] * gamma[None, :]
+            q = np.linalg.solve(matrix, S["S21"][:, :, i, None])[:, :, 0]
+            value = sign * (S["S11"][:, o, i] + np.einsum("km,km->k", s12g, q))
+            d_gamma = None
+            if gradient:
+                # P row = S12 (I - Gamma S22)^-1 = S12 + (S12 Gamma (I - S22 Gamma)^-1) S22
+                row = np.linalg.solve(matrix.transpose(0, 2, 1), s12g[:, :, None])[:, :, 0]
+                d_gamma = (S["S12"][:, o, :] + (row[:, None, :] @ S["S22"])[:, 0, :]) * q
+        grad = sign * (d_gamma @ (mask[:, None] * self.lft.gain_map)) if gradient else None
         return Response(w, value, grad, name)
+
+    def _fixed_value(self, grid, loop, o, i):
+        """``S11[o, i]``: the path with every gain open."""
+        if isinstance(loop, ActuatorLoop):
+            return loop.transfer(o, i, False)[0]
+        return loop[0]["S11"][:, o, i].copy()
 
     def closed_loop_matrix(self, gradient: bool = False):
         """Closed-loop ``A`` (n x n) and, if asked, ``dA/dgains`` (n_gains, n, n)."""

@@ -80,6 +80,7 @@ class FrequencyResponder:
         self._CV = np.zeros((self.C.shape[0], 0), dtype=complex)
         self._ViB = np.zeros((0, self.B.shape[1]), dtype=complex)
         self._residues = None
+        self._block_plans: dict = {}
         if n == 0:
             self.method = "static"
             return
@@ -143,38 +144,83 @@ class FrequencyResponder:
         err = np.max(np.abs(got - ref)) / max(np.max(np.abs(ref)), 1e-300)
         return bool(err < VERIFY_TOLERANCE)
 
-    def evaluate(self, w) -> np.ndarray:
-        """Frequency response at ``w``.
+    def evaluate(self, w, rows=None, cols=None) -> np.ndarray:
+        """Frequency response at ``w``, optionally of a sub-block only.
 
         Parameters
         ----------
         w : array_like
             Frequencies, rad/s.
+        rows, cols : array_like of int, optional
+            Output and input indices of the sub-block wanted (default all). Only the entries
+            in the block are evaluated: the residue-table pairs and Schur channels outside it
+            are skipped, so a few rows of a large controller cost a few rows.
 
         Returns
         -------
-        ndarray, complex, shape (len(w), p, m)
+        ndarray, complex, shape (len(w), len(rows), len(cols))
         """
         w = np.atleast_1d(np.asarray(w, dtype=float))
         s = 1j * w
+        full = rows is None and cols is None
+        rows = np.arange(self.C.shape[0]) if rows is None else np.asarray(rows, dtype=int)
+        cols = np.arange(self.B.shape[1]) if cols is None else np.asarray(cols, dtype=int)
+        D = self.D if full else self.D[np.ix_(rows, cols)]
         if self.method == "static":
-            return np.broadcast_to(self.D.astype(complex), (len(w),) + self.D.shape).copy()
+            return np.broadcast_to(D.astype(complex), (len(w),) + D.shape).copy()
         if self.method == "direct":
-            return _direct(self.A, self.B, self.C, self.D, s)
-        out = np.broadcast_to(self.D.astype(complex), (len(w),) + self.D.shape).copy()
+            if full:
+                return _direct(self.A, self.B, self.C, self.D, s)
+            return _direct(self.A, self.B[:, cols], self.C[rows], D, s)
+        out = np.empty((len(w),) + D.shape, dtype=complex)
+        out[...] = D
+        if full:
+            reached_R, parts = self._residues, [(p, p[3], p[4]) for p in self._schur_parts]
+        else:
+            reached_R, parts = self._block_plan(rows, cols)
         if len(self._lam):
             inv = 1.0 / (s[:, None] - self._lam[None, :])
-            if self._residues is not None:
-                reached, R = self._residues
+            if reached_R is not None:
+                reached, R = reached_R
                 flat = out.reshape(len(w), -1)
                 flat[:, reached] += inv @ R
             else:
                 # (nw, p, n) @ (n, m): one batched matrix product over all frequencies
-                out += (self._CV[None, :, :] * inv[:, None, :]) @ self._ViB
-        for T, ZhB, CZ, rows, cols in self._schur_parts:
-            if rows.size and cols.size:
-                out[:, rows[:, None], cols] += _schur_evaluate(T, ZhB, CZ, s)
+                out += (self._CV[rows][None, :, :] * inv[:, None, :]) @ self._ViB[:, cols]
+        for (T, ZhB, CZ, _, _), at_rows, at_cols in parts:
+            if at_rows.size and at_cols.size:
+                out[:, at_rows[:, None], at_cols] += _schur_evaluate(T, ZhB, CZ, s)
         return out
+
+    def _block_plan(self, rows, cols):
+        """What the block ``rows x cols`` needs, cached per block: the residue table restricted
+        to it (flat indices of the block) and each Schur part restricted to its channels inside
+        the block, with their positions there."""
+        key = (rows.tobytes(), cols.tobytes())
+        hit = self._block_plans.get(key)
+        if hit is None:
+            m = self.B.shape[1]
+            row_at = np.full(self.C.shape[0], -1)
+            row_at[rows] = np.arange(len(rows))
+            col_at = np.full(m, -1)
+            col_at[cols] = np.arange(len(cols))
+            table = None
+            if self._residues is not None:
+                reached, R = self._residues
+                p, q = np.divmod(reached, m)
+                keep = (row_at[p] >= 0) & (col_at[q] >= 0)
+                table = (row_at[p[keep]] * len(cols) + col_at[q[keep]], np.ascontiguousarray(R[:, keep]))
+            parts = []
+            for T, ZhB, CZ, part_rows, part_cols in self._schur_parts:
+                r_in = np.flatnonzero(row_at[part_rows] >= 0)
+                c_in = np.flatnonzero(col_at[part_cols] >= 0)
+                restricted = (T, np.ascontiguousarray(ZhB[:, c_in]), np.ascontiguousarray(CZ[r_in]), None, None)
+                parts.append((restricted, row_at[part_rows[r_in]], col_at[part_cols[c_in]]))
+            hit = (table, parts)
+            if len(self._block_plans) > 64:
+                self._block_plans.clear()
+            self._block_plans[key] = hit
+        return hit
 
 
 def _components(A: np.ndarray) -> list[np.ndarray]:

@@ -552,7 +552,8 @@ class LinearModel:
         frame = pd.DataFrame(rows, columns=["real", "imag", "frequency", "damping", "dominant"])
         return frame.sort_values(["frequency", "real"], ignore_index=True)
 
-    def freqresp(self, w, inputs=None, outputs=None, method: str = "auto") -> np.ndarray:
+    def freqresp(self, w, inputs=None, outputs=None, method: str = "auto", output_index=None,
+                 input_index=None) -> np.ndarray:
         """Frequency response ``C (jw I - A)^-1 B + D``.
 
         The factorisation (eigen- or Schur decomposition, chosen and verified per model, see
@@ -566,17 +567,29 @@ class LinearModel:
             Restrict to these signals (in the order given).
         method : {"auto", "modal", "schur", "direct"}
             Evaluation method.
+        output_index, input_index : array_like of int, optional
+            Restrict to these outputs and inputs by position, using this model's own
+            factorisation (only the entries of the block are evaluated; the many few-frequency
+            calls of a root refinement on a large controller read a few rows of it).
 
         Returns
         -------
         ndarray, complex, shape (len(w), n_outputs, n_inputs)
         """
+        if output_index is not None or input_index is not None:
+            if inputs is not None or outputs is not None or method != "auto":
+                raise ValueError("give signal names or positions, with the automatic method")
+            return self._frequency_responder().evaluate(w, output_index, input_index)
         model = self if inputs is None and outputs is None else self.select(inputs, outputs)
         if method == "auto":
-            if model._responder is None:
-                object.__setattr__(model, "_responder", FrequencyResponder(model.A, model.B, model.C, model.D))
-            return model._responder.evaluate(w)
+            return model._frequency_responder().evaluate(w)
         return FrequencyResponder(model.A, model.B, model.C, model.D, method).evaluate(w)
+
+    def _frequency_responder(self) -> FrequencyResponder:
+        """This model's factorisation for frequency responses, made on first use."""
+        if self._responder is None:
+            object.__setattr__(self, "_responder", FrequencyResponder(self.A, self.B, self.C, self.D))
+        return self._responder
 
     def dcgain(self) -> np.ndarray:
         """Steady-state gain ``D - C A^-1 B`` (outputs x inputs)."""
