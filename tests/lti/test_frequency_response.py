@@ -132,3 +132,30 @@ def test_controller_of_independent_filters_reaches_only_its_own_channels():
         got = resp.evaluate(w)
         np.testing.assert_allclose(got, _reference(model, w), rtol=1e-11, atol=1e-13)
         np.testing.assert_array_equal(got[:, ~reached], np.broadcast_to(D[~reached], (len(w), (~reached).sum())))
+
+
+@pytest.mark.parametrize("method", ["auto", "modal", "schur", "direct"])
+def test_frequency_derivative_and_sub_blocks(method):
+    """``dG/dw`` of every method equals the closed form ``-j C (jwI - A)^-2 B`` (dense solves);
+    a sub-block (rows, cols) equals that block of the whole response, with its derivative."""
+    model = _flexible_plant(6, seed=5)
+    if method == "schur":         # a defective Jordan block keeps one part on the Schur path
+        from scipy.linalg import block_diag
+
+        A = block_diag(model.A, np.array([[-1.0, 1.0], [0.0, -1.0]]))
+        model = LinearModel(A, np.vstack([model.B, np.ones((2, 4))]), np.hstack([model.C, np.ones((4, 2))]),
+                            model.D)
+    resp = FrequencyResponder(model.A, model.B, model.C, model.D, method)
+    w = np.array([0.05, 1.7, 9.0, 40.0])
+    G, dG = resp.evaluate(w, derivative=True)
+    n = model.n_states
+    for k, wk in enumerate(w):
+        X = np.linalg.solve(1j * wk * np.eye(n) - model.A, model.B)
+        np.testing.assert_allclose(G[k], model.C @ X + model.D, rtol=1e-9, atol=1e-12 * np.abs(G[k]).max())
+        want = -1j * model.C @ np.linalg.solve(1j * wk * np.eye(n) - model.A, X)
+        np.testing.assert_allclose(dG[k], want, rtol=1e-8, atol=1e-11 * np.abs(want).max())
+    rows, cols = np.array([3, 0]), np.array([2])
+    Gb, dGb = resp.evaluate(w, rows, cols, derivative=True)
+    np.testing.assert_allclose(Gb, G[:, rows][:, :, cols], rtol=1e-13, atol=1e-15 * np.abs(G).max())
+    np.testing.assert_allclose(dGb, dG[:, rows][:, :, cols], rtol=1e-13, atol=1e-15 * np.abs(dG).max())
+    np.testing.assert_array_equal(resp.evaluate(w, rows, cols), Gb)

@@ -221,7 +221,7 @@ class GridResponses:
 
 
 class ActuatorLoop:
-    """One loop configuration (gain-use values ``gamma``) closed on one grid, at the plant inputs.
+    """Loop configurations (gain-use values ``gamma``) closed on one grid, at the plant inputs.
 
     ``(I - C_zv Gamma)^-1 = I + Delta`` where ``Delta`` (the finite sum without its ``I``) has
     non-zero rows only where ``C_zv`` has (the few gain inputs that other gains feed, e.g. the
@@ -230,16 +230,22 @@ class ActuatorLoop:
 
     Parameters
     ----------
-    grid : GridResponses
-    gamma : ndarray, shape (m,)
-        Gain-use values with the opened uses set to zero.
+    grid : GridResponses or PointResponses
+        The loop blocks on the grid.
+    gamma : ndarray, shape (m,) or (nw, m)
+        Gain-use values with the opened uses set to zero: one configuration for the whole grid,
+        or one per frequency point (a batch of refinement points of different paths).
     """
 
-    def __init__(self, grid: GridResponses, gamma: np.ndarray):
-        self.grid, self.gamma, self.graph = grid, gamma, grid.graph
+    def __init__(self, grid, gamma: np.ndarray):
+        self.grid, self.graph = grid, grid.graph
+        self.gamma = np.asarray(gamma, dtype=float)
+        g = self.gamma if self.gamma.ndim == 2 else self.gamma[None, :]      # (1 or nw, m)
         rows = self.graph.rows
+        self._gamma_cols = g[:, self.graph.cols][:, :, None]
+        self._gamma_rows = g[:, rows]
         self.b_delta = self.delta(grid.z_y)                                    # (nw, r, n_y)
-        self.u_v_gamma = grid.u_v * gamma[None, None, :]
+        self.u_v_gamma = grid.u_v * g[:, None, :]
         self.u_v_gamma_rows = np.ascontiguousarray(self.u_v_gamma[:, :, rows])
         k_uy = grid.u_y + self.u_v_gamma @ grid.z_y + self.u_v_gamma_rows @ self.b_delta
         n_u = grid.u_v.shape[1]
@@ -250,13 +256,12 @@ class ActuatorLoop:
         """The graph rows of ``Delta x = ((I - C_zv Gamma)^-1 - I) x`` for ``x`` of shape
         (nw, m, k): ``C_zv Gamma x + (C_zv Gamma)^2 x + ...`` (``depth - 1`` terms)."""
         graph, zv = self.graph, self.grid.zv
-        gamma_cols = self.gamma[graph.cols][None, :, None]
-        term = zv @ (gamma_cols * x[:, graph.cols])
+        term = zv @ (self._gamma_cols * x[:, graph.cols])
         total = term
         for _ in range(graph.depth - 2):
             fed = np.zeros((x.shape[0], len(graph.cols), x.shape[2]), dtype=complex)
             fed[:, graph.chain_at_cols] = term[:, graph.chain_from_rows]
-            term = zv @ (gamma_cols * fed)
+            term = zv @ (self._gamma_cols * fed)
             total = total + term
         return total
 
@@ -264,11 +269,10 @@ class ActuatorLoop:
         """``c (I - Gamma C_zv)^-1`` for row vectors ``c`` of shape (nw, m), by the finite sum
         (only the graph columns change)."""
         graph, zv = self.graph, self.grid.zv
-        gamma_rows = self.gamma[graph.rows][None, :]
         out = c.copy()
         term = c[:, graph.rows]
         for k in range(graph.depth - 1):
-            added = ((term * gamma_rows)[:, None, :] @ zv)[:, 0, :]            # on the columns
+            added = ((term * self._gamma_rows)[:, None, :] @ zv)[:, 0, :]      # on the columns
             out[:, graph.cols] += added
             if k < graph.depth - 2:
                 # the next term's rows: the added columns that are Delta rows
@@ -276,37 +280,26 @@ class ActuatorLoop:
                 term[:, graph.chain_from_rows] = added[:, graph.chain_at_cols]
         return out
 
-    def column(self, i: int):
-        """Closed-loop plant outputs ``y`` (nw, n_y) and gain inputs ``z`` (nw, m) for external
-        input ``i``, cached (every output of one input shares them)."""
-        hit = self._columns.get(i)
-        if hit is None:
-            g = self.grid
-            z_e, u_e = g.input_column(i)                                        # (nw, m, 1), (nw, n_u, 1)
-            a_delta = self.delta(z_e)
-            ku = u_e + self.u_v_gamma @ z_e + self.u_v_gamma_rows @ a_delta
-            u = np.linalg.solve(self.return_difference, ku)
-            y = g.plant @ u
-            z = z_e + g.z_y @ y
-            z[:, self.graph.rows] += a_delta + self.b_delta @ y
-            hit = (y[:, :, 0], z[:, :, 0])
-            self._columns[i] = hit
-        return hit
-
-    def transfer(self, o: int, i: int, gradient: bool):
-        """Closed-loop transfer from external input ``i`` to external output ``o``.
-
-        Returns
-        -------
-        value : complex ndarray (nw,)
-        d_gamma : complex ndarray (nw, m) or None
-            ``d value / d gamma`` (all uses; the caller masks the opened ones).
-        """
+    def closed_column(self, z_e: np.ndarray, u_e: np.ndarray):
+        """Closed-loop plant outputs ``y`` (nw, n_y) and gain inputs ``z`` (nw, m) of an
+        external input whose controller columns are ``z_e`` (nw, m, 1) and ``u_e`` (nw, n_u, 1)."""
         g = self.grid
-        y, z = self.column(i)
-        o_v, o_y = g.output_row(o)
-        o_v_gamma = o_v * self.gamma[None, :]
-        value = g.direct(o, i) + np.einsum("km,km->k", o_v_gamma, z) + np.einsum("ky,ky->k", o_y, y)
+        a_delta = self.delta(z_e)
+        ku = u_e + self.u_v_gamma @ z_e + self.u_v_gamma_rows @ a_delta
+        u = np.linalg.solve(self.return_difference, ku)
+        y = g.plant @ u
+        z = z_e + g.z_y @ y
+        z[:, self.graph.rows] += a_delta + self.b_delta @ y
+        return y[:, :, 0], z[:, :, 0]
+
+    def closed_output(self, o_v, o_y, direct, y, z, gradient: bool):
+        """Closed-loop transfer to an external output whose controller rows are ``o_v`` (nw, m),
+        ``o_y`` (nw, n_y) and ``direct`` (nw,) (from the input), given that input's
+        :meth:`closed_column` ``y, z``: ``(value (nw,), d value / d gamma (nw, m) or None)``."""
+        g = self.grid
+        gam = self.gamma if self.gamma.ndim == 2 else self.gamma[None, :]
+        o_v_gamma = o_v * gam
+        value = direct + np.einsum("km,km->k", o_v_gamma, z) + np.einsum("ky,ky->k", o_y, y)
         if not gradient:
             return value, None
         k_oy = (o_y + (o_v_gamma[:, None, :] @ g.z_y)[:, 0, :]
@@ -316,5 +309,150 @@ class ActuatorLoop:
         c = o_v + (s[:, None, :] @ g.u_v)[:, 0, :]
         return value, self.delta_left(c) * z
 
+    # ------------------------------------------------------------------ d/dw (forward mode)
+    def _delta_dw(self, x, dx):
+        """``d/dw`` of :meth:`delta` ``x`` given ``dx = dx/dw`` (product rule through the sum)."""
+        graph, zv, dzv = self.graph, self.grid.zv, self.grid.d_zv
+        term = zv @ (self._gamma_cols * x[:, graph.cols])
+        d_term = dzv @ (self._gamma_cols * x[:, graph.cols]) + zv @ (self._gamma_cols * dx[:, graph.cols])
+        d_total = d_term
+        for _ in range(graph.depth - 2):
+            fed = np.zeros((x.shape[0], len(graph.cols), x.shape[2]), dtype=complex)
+            d_fed = np.zeros_like(fed)
+            fed[:, graph.chain_at_cols] = term[:, graph.chain_from_rows]
+            d_fed[:, graph.chain_at_cols] = d_term[:, graph.chain_from_rows]
+            term = zv @ (self._gamma_cols * fed)
+            d_term = dzv @ (self._gamma_cols * fed) + zv @ (self._gamma_cols * d_fed)
+            d_total = d_total + d_term
+        return d_total
 
-__all__ = ["ActuatorLoop", "GainGraph", "GridResponses", "gain_graph_depth", "transfer_pattern"]
+    def closed_transfer_dw(self, value_parts, gradient: bool):
+        """Closed-loop transfer of every point of a :class:`PointResponses` built with
+        ``derivative=True``, with its exact frequency derivative.
+
+        Returns
+        -------
+        value : complex ndarray (nw,)
+        d_gamma : complex ndarray (nw, m) or None
+        d_w : complex ndarray (nw,)
+            ``d value / d w``, per rad/s (forward mode through the loop: the module
+            docstring's formulas differentiated term by term, ``dL = -(dK_uy G + K_uy dG)``).
+        """
+        g = self.grid
+        y, z = value_parts
+        value, d_gamma = self.closed_output(g.o_v, g.o_y, g.direct, y, z, gradient)
+        gam = self.gamma if self.gamma.ndim == 2 else self.gamma[None, :]
+        rows = self.graph.rows
+        # the loop
+        d_u_v_gamma = g.d_u_v * gam[:, None, :]
+        d_u_v_gamma_rows = d_u_v_gamma[:, :, rows]
+        d_b_delta = self._delta_dw(g.z_y, g.d_z_y)
+        d_k_uy = (g.d_u_y + d_u_v_gamma @ g.z_y + self.u_v_gamma @ g.d_z_y
+                  + d_u_v_gamma_rows @ self.b_delta + self.u_v_gamma_rows @ d_b_delta)
+        k_uy = g.u_y + self.u_v_gamma @ g.z_y + self.u_v_gamma_rows @ self.b_delta
+        d_L = -(d_k_uy @ g.plant + k_uy @ g.d_plant)
+        # the input column
+        a_delta = self.delta(g.z_e)
+        d_a_delta = self._delta_dw(g.z_e, g.d_z_e)
+        ku = g.u_e + self.u_v_gamma @ g.z_e + self.u_v_gamma_rows @ a_delta
+        u = np.linalg.solve(self.return_difference, ku)
+        d_ku = (g.d_u_e + d_u_v_gamma @ g.z_e + self.u_v_gamma @ g.d_z_e
+                + d_u_v_gamma_rows @ a_delta + self.u_v_gamma_rows @ d_a_delta)
+        d_u = np.linalg.solve(self.return_difference, d_ku - d_L @ u)
+        d_y = g.d_plant @ u + g.plant @ d_u
+        d_z = g.d_z_e + g.d_z_y @ y[:, :, None] + g.z_y @ d_y
+        d_z[:, rows] += d_a_delta + d_b_delta @ y[:, :, None] + self.b_delta @ d_y
+        d_y, d_z = d_y[:, :, 0], d_z[:, :, 0]
+        # the output
+        o_v_gamma = g.o_v * gam
+        d_w = (g.d_direct + np.einsum("km,km->k", g.d_o_v * gam, z) + np.einsum("km,km->k", o_v_gamma, d_z)
+               + np.einsum("ky,ky->k", g.d_o_y, y) + np.einsum("ky,ky->k", g.o_y, d_y))
+        return value, d_gamma, d_w
+
+    def column(self, i: int):
+        """:meth:`closed_column` of external input ``i`` of the grid, cached (every output of
+        one input shares it)."""
+        hit = self._columns.get(i)
+        if hit is None:
+            hit = self._columns[i] = self.closed_column(*self.grid.input_column(i))
+        return hit
+
+    def transfer(self, o: int, i: int, gradient: bool):
+        """Closed-loop transfer from external input ``i`` to external output ``o`` on the grid.
+
+        Returns
+        -------
+        value : complex ndarray (nw,)
+        d_gamma : complex ndarray (nw, m) or None
+            ``d value / d gamma`` (all uses; the caller masks the opened ones).
+        """
+        y, z = self.column(i)
+        o_v, o_y = self.grid.output_row(o)
+        return self.closed_output(o_v, o_y, self.grid.direct(o, i), y, z, gradient)
+
+
+class PointResponses:
+    """The loop blocks and one path's controller rows and columns at frequency points, each
+    point with its own path: the batch of refinement points of many specs (duck type of
+    :class:`GridResponses` for :class:`ActuatorLoop`).
+
+    Parameters
+    ----------
+    controller, plant : LinearModel
+        As for :class:`GridResponses`.
+    sizes : tuple of int
+        ``(n_e, n_v, n_o, n_z)``.
+    graph : GainGraph
+    w : ndarray (nw,)
+        Frequencies, rad/s.
+    outputs, inputs : ndarray of int (nw,)
+        External output and input of each point's path.
+
+    derivative : bool
+        Also the frequency derivatives of every block (``d_<name>``, per rad/s).
+
+    Attributes
+    ----------
+    o_v, o_y, direct, z_e, u_e : ndarray
+        Per point: the path's output row over ``v`` (nw, m) and ``y`` (nw, n_y), the
+        controller's own input-to-output response (nw,), and the input column over ``z``
+        (nw, m, 1) and ``u`` (nw, n_u, 1).
+    """
+
+    def __init__(self, controller: LinearModel, plant: LinearModel, sizes, graph: GainGraph, w, outputs, inputs,
+                 derivative: bool = False):
+        n_e, n_v, n_o, n_z = sizes
+        self.w, self.graph, self.derivative = w, graph, derivative
+        out_set, out_at = np.unique(outputs, return_inverse=True)
+        in_set, in_at = np.unique(inputs, return_inverse=True)
+        n_loop_rows = controller.n_outputs - n_o                       # z, u
+        n_loop_cols = controller.n_inputs - n_e                        # v, y
+        rows = np.concatenate([np.arange(n_o, controller.n_outputs), out_set])
+        cols = np.concatenate([np.arange(n_e, controller.n_inputs), in_set])
+        k = np.arange(len(w))
+        out_rows = n_loop_rows + out_at
+        in_cols = n_loop_cols + in_at
+
+        def split(block):
+            c = np.ascontiguousarray
+            z_v = c(block[:, :n_z, :n_v])
+            return {"z_v": z_v, "z_y": c(block[:, :n_z, n_v:n_loop_cols]),
+                    "u_v": c(block[:, n_z:n_loop_rows, :n_v]), "u_y": c(block[:, n_z:n_loop_rows, n_v:n_loop_cols]),
+                    "zv": c(z_v[:, graph.rows][:, :, graph.cols]),
+                    "o_v": block[k, out_rows, :n_v], "o_y": block[k, out_rows, n_v:n_loop_cols],
+                    "direct": block[k, out_rows, in_cols], "z_e": block[k, :n_z, in_cols][:, :, None],
+                    "u_e": block[k, n_z:n_loop_rows, in_cols][:, :, None]}
+
+        if derivative:
+            block, d_block = controller.freqresp(w, output_index=rows, input_index=cols, derivative=True)
+            self.plant, self.d_plant = plant.freqresp(w, derivative=True)
+            for name, value in split(d_block).items():
+                setattr(self, "d_" + name, value)
+        else:
+            block = controller.freqresp(w, output_index=rows, input_index=cols)
+            self.plant = plant.freqresp(w)
+        for name, value in split(block).items():
+            setattr(self, name, value)
+
+
+__all__ = ["ActuatorLoop", "GainGraph", "GridResponses", "PointResponses", "gain_graph_depth", "transfer_pattern"]

@@ -43,12 +43,16 @@ class Response:
         ``d value / d gains`` when requested.
     name : str
         Human-readable path name (``"broken roll"``).
+    d_w : ndarray, complex, shape (nw,), or None
+        ``d value / d w`` (per rad/s) when requested from an analysis that offers it
+        (``frequency_derivatives``).
     """
 
     w: np.ndarray
     value: np.ndarray
     gradient: np.ndarray | None = None
     name: str = ""
+    d_w: np.ndarray | None = None
 
 
 @runtime_checkable
@@ -67,7 +71,12 @@ class Analysis(Protocol):
     def response(self, kind: str, axis: str, w: np.ndarray, gradient: bool = False) -> Response:
         """The SISO path ``kind`` of ``axis`` at frequencies ``w`` (rad/s).
 
-        Raises ``workbench.ArchitectureError`` for a path the design does not have.
+        Raises ``workbench.ArchitectureError`` for a path the design does not have. An analysis
+        whose ``frequency_derivatives`` attribute is True also accepts
+        ``frequency_derivative=True`` (then ``Response.d_w`` is the exact ``d value / d w``), and
+        one with a ``responses(requests)`` method answers many ``(kind, axis, w, gradient[,
+        frequency_derivative])`` requests at once (:mod:`workbench.specs.lockstep` batches
+        the specs' requests through it).
         """
 
     def closed_loop_matrix(self, gradient: bool = False) -> tuple[np.ndarray, np.ndarray | None]:

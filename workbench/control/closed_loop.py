@@ -38,11 +38,11 @@ from typing import TYPE_CHECKING, Mapping, Sequence
 
 import numpy as np
 
-from workbench.control.actuator_loop import ActuatorLoop, GainGraph, GridResponses, transfer_pattern
+from workbench.control.actuator_loop import ActuatorLoop, GainGraph, GridResponses, PointResponses, transfer_pattern
 from workbench.control.analysis import Response
 from workbench.control.gains import GainTable
 from workbench.control.wiring import GainUse, Interconnection
-from workbench.errors import ArchitectureError
+from workbench.errors import ArchitectureError, WorkbenchError
 
 if TYPE_CHECKING:  # the architecture builds the LFT; the type only annotates
     from workbench.control.architecture import Architecture
@@ -351,8 +351,13 @@ class DesignAnalysis:
             cache[key] = hit
         return hit
 
-    def response(self, kind: str, axis: str, w, gradient: bool = False) -> Response:
+    def response(self, kind: str, axis: str, w, gradient: bool = False,
+                 frequency_derivative: bool = False) -> Response:
         """The SISO path ``kind`` of ``axis`` at ``w`` (rad/s); see ``analysis.PATH_KINDS``.
+
+        With ``frequency_derivative`` (actuator form only, :attr:`frequency_derivatives`) the
+        response carries its exact ``d value / d w`` (``Response.d_w``), by forward-mode
+        differentiation of the loop (:meth:`ActuatorLoop.closed_transfer_dw`).
 
         ``turbulence_strain`` takes a strain output name as ``axis`` (one unit white-noise source
         drives every axis' CETI filter, "turbulence inputs excite all the axes simultaneously",
@@ -365,7 +370,15 @@ class DesignAnalysis:
         ``S12 Gamma (I - S22 Gamma)^-1``: two batched LU solves with one right-hand side each,
         not the inverse (a third of the work, and backward stable).
         """
-        w = np.atleast_1d(np.asarray(w, dtype=float))
+        if frequency_derivative:
+            answer = self.responses([(kind, axis, w, gradient, True)])[0]
+            if isinstance(answer, BaseException):
+                raise answer
+            return answer
+        return self._response(kind, axis, np.atleast_1d(np.asarray(w, dtype=float)), gradient)
+
+    def _response(self, kind: str, axis: str, w: np.ndarray, gradient: bool) -> Response:
+        """:meth:`response` on the per-grid path (cached grids and loop configurations)."""
         o, i, sign, loops = self.lft.interconnection.path(kind, axis)
         name = f"{kind} {axis}"
         nf = len(self.gain_names)
@@ -389,6 +402,84 @@ class DesignAnalysis:
                 d_gamma = (S["S12"][:, o, :] + (row[:, None, :] @ S["S22"])[:, 0, :]) * q
         grad = sign * (d_gamma @ (mask[:, None] * self.lft.gain_map)) if gradient else None
         return Response(w, value, grad, name)
+
+    @property
+    def frequency_derivatives(self) -> bool:
+        """True: :meth:`response` gives the exact ``d value / d w`` on request (actuator form)."""
+        return self.lft.frequency_form == "actuator"
+
+    def responses(self, requests) -> list:
+        """Many paths at once: ``requests`` is a sequence of ``(kind, axis, w, gradient)`` or
+        ``(kind, axis, w, gradient, frequency_derivative)`` as for :meth:`response`; returns
+        one :class:`Response` per request, or the exception that request raised (an unknown
+        path), in order.
+
+        Grids of at least ``LARGE_GRID_POINTS`` frequencies (the scan and integration grids,
+        the same at every gain vector) go through :meth:`response` and its per-grid caches. The
+        smaller ones (root refinement, peak search: new frequencies at every gain vector) and
+        every request for the frequency derivative are evaluated together as batches of points,
+        each point with its own path and loop configuration
+        (:class:`~workbench.control.actuator_loop.PointResponses`): one controller and one
+        plant evaluation and one closed loop per batch, whatever the number of paths and specs
+        it serves. The numbers are those of :meth:`response` (the same formulas, point by
+        point).
+        """
+        out: list = [None] * len(requests)
+        batches: dict[bool, list] = {False: [], True: []}
+        for index, request in enumerate(requests):
+            kind, axis, w, gradient = request[:4]
+            derivative = bool(request[4]) if len(request) > 4 else False
+            w = np.atleast_1d(np.asarray(w, dtype=float))
+            try:
+                path = self.lft.interconnection.path(kind, axis)
+                if derivative and not self.frequency_derivatives:
+                    raise ArchitectureError("the frequency derivative needs the actuator form of the "
+                                            "closed loop", self.architecture.name)
+                if not derivative and (len(w) >= LARGE_GRID_POINTS or not self.frequency_derivatives):
+                    out[index] = self._response(kind, axis, w, gradient)
+                    continue
+            except (WorkbenchError, np.linalg.LinAlgError) as exc:
+                out[index] = exc
+                continue
+            batches[derivative].append((index, kind, axis, w, gradient, path))
+        for derivative, batch in batches.items():
+            if batch:
+                for index, response in self._point_batch(batch, derivative):
+                    out[index] = response
+        return out
+
+    def _point_batch(self, batch, derivative: bool):
+        """``(index, Response)`` of every request of ``batch`` (see :meth:`responses`)."""
+        ws, outputs, inputs, gammas, masks = [], [], [], [], []
+        for _, _, axis, w, _, (o, i, _, loops) in batch:
+            mask = self.lft.loop_mask(loops, axis if loops not in ("full", "fixed") else None)
+            ws.append(w)
+            outputs.append(np.full(len(w), o))
+            inputs.append(np.full(len(w), i))
+            gammas.append(np.broadcast_to(mask * self._gamma, (len(w), len(mask))))
+            masks.append(mask)
+        ic = self.lft.interconnection
+        sizes = (len(ic.inputs), len(ic.gain_outputs), len(ic.outputs), len(ic.gain_inputs))
+        points = PointResponses(ic.controller, ic.plant_part, sizes, self.lft.gain_graph, np.concatenate(ws),
+                                np.concatenate(outputs), np.concatenate(inputs), derivative)
+        loop = ActuatorLoop(points, np.concatenate(gammas))
+        y, z = loop.closed_column(points.z_e, points.u_e)
+        any_gradient = any(b[4] for b in batch)
+        if derivative:
+            value, d_gamma, d_w = loop.closed_transfer_dw((y, z), any_gradient)
+        else:
+            value, d_gamma = loop.closed_output(points.o_v, points.o_y, points.direct, y, z, any_gradient)
+        start = 0
+        nf = len(self.gain_names)
+        for (index, kind, axis, w, gradient, (_, _, sign, loops)), mask in zip(batch, masks):
+            part = slice(start, start + len(w))
+            start += len(w)
+            grad = None
+            if gradient:
+                grad = (np.zeros((len(w), nf), dtype=complex) if loops == "fixed"
+                        else sign * (d_gamma[part] @ (mask[:, None] * self.lft.gain_map)))
+            yield index, Response(w, sign * value[part], grad, f"{kind} {axis}",
+                                  sign * d_w[part] if derivative else None)
 
     def _fixed_value(self, grid, loop, o, i):
         """``S11[o, i]``: the path with every gain open."""

@@ -23,6 +23,7 @@ from workbench.control.gains import gain_table
 from workbench.design.design_file import DesignFile, read_design_file
 from workbench.design.spec_sets import load_spec_set
 from workbench.errors import ConfigError, SpecError
+from workbench.specs.lockstep import evaluate_specs
 
 
 @dataclass
@@ -215,7 +216,8 @@ class Design:
             return hit
         t0 = time.perf_counter()
         analysis = self.analysis(x)
-        results = [spec.evaluate(analysis, gradient=gradient) for spec in self.specs]
+        # in lockstep: the refinement requests of all specs are answered in batches
+        results = evaluate_specs(self.specs, analysis, gradient)
         values = np.array([r.normalized for r in results], dtype=float)
         grads = np.array([r.gradient for r in results], dtype=float) if gradient else None
         ev = Evaluation(x, results, values, grads, time.perf_counter() - t0)

@@ -43,13 +43,17 @@ VERIFY_TOLERANCE = 1e-10
 MAX_RESIDUE_ENTRIES = 1_000_000
 
 
-def _direct(A, B, C, D, s):
+def _direct(A, B, C, D, s, derivative: bool = False):
     n = A.shape[0]
     eye = np.eye(n)
     out = np.empty((len(s), C.shape[0], B.shape[1]), dtype=complex)
+    d_out = np.empty_like(out) if derivative else None
     for k, sk in enumerate(s):
-        out[k] = C @ np.linalg.solve(sk * eye - A, B) + D
-    return out
+        X = np.linalg.solve(sk * eye - A, B)
+        out[k] = C @ X + D
+        if derivative:
+            d_out[k] = -1j * (C @ np.linalg.solve(sk * eye - A, X))
+    return (out, d_out) if derivative else out
 
 
 class FrequencyResponder:
@@ -144,8 +148,9 @@ class FrequencyResponder:
         err = np.max(np.abs(got - ref)) / max(np.max(np.abs(ref)), 1e-300)
         return bool(err < VERIFY_TOLERANCE)
 
-    def evaluate(self, w, rows=None, cols=None) -> np.ndarray:
-        """Frequency response at ``w``, optionally of a sub-block only.
+    def evaluate(self, w, rows=None, cols=None, derivative: bool = False):
+        """Frequency response at ``w``, optionally of a sub-block only, optionally with its
+        derivative with respect to frequency.
 
         Parameters
         ----------
@@ -155,10 +160,14 @@ class FrequencyResponder:
             Output and input indices of the sub-block wanted (default all). Only the entries
             in the block are evaluated: the residue-table pairs and Schur channels outside it
             are skipped, so a few rows of a large controller cost a few rows.
+        derivative : bool
+            Also ``dG/dw = -j C (jw I - A)^-2 B`` (per rad/s), exact: the modal sum with squared
+            denominators, a second Schur solve.
 
         Returns
         -------
         ndarray, complex, shape (len(w), len(rows), len(cols))
+            The response; with ``derivative`` the pair ``(response, d response / d w)``.
         """
         w = np.atleast_1d(np.asarray(w, dtype=float))
         s = 1j * w
@@ -167,30 +176,42 @@ class FrequencyResponder:
         cols = np.arange(self.B.shape[1]) if cols is None else np.asarray(cols, dtype=int)
         D = self.D if full else self.D[np.ix_(rows, cols)]
         if self.method == "static":
-            return np.broadcast_to(D.astype(complex), (len(w),) + D.shape).copy()
+            out = np.broadcast_to(D.astype(complex), (len(w),) + D.shape).copy()
+            return (out, np.zeros_like(out)) if derivative else out
         if self.method == "direct":
-            if full:
-                return _direct(self.A, self.B, self.C, self.D, s)
-            return _direct(self.A, self.B[:, cols], self.C[rows], D, s)
+            B, C = (self.B, self.C) if full else (self.B[:, cols], self.C[rows])
+            return _direct(self.A, B, C, D, s, derivative)
         out = np.empty((len(w),) + D.shape, dtype=complex)
         out[...] = D
+        d_out = np.zeros_like(out) if derivative else None
         if full:
             reached_R, parts = self._residues, [(p, p[3], p[4]) for p in self._schur_parts]
         else:
             reached_R, parts = self._block_plan(rows, cols)
         if len(self._lam):
             inv = 1.0 / (s[:, None] - self._lam[None, :])
+            # d/dw 1/(jw - lambda) = -j / (jw - lambda)^2
+            d_inv = -1j * inv * inv if derivative else None
             if reached_R is not None:
                 reached, R = reached_R
-                flat = out.reshape(len(w), -1)
-                flat[:, reached] += inv @ R
+                out.reshape(len(w), -1)[:, reached] += inv @ R
+                if derivative:
+                    d_out.reshape(len(w), -1)[:, reached] += d_inv @ R
             else:
                 # (nw, p, n) @ (n, m): one batched matrix product over all frequencies
-                out += (self._CV[rows][None, :, :] * inv[:, None, :]) @ self._ViB[:, cols]
+                CV, ViB = self._CV[rows], self._ViB[:, cols]
+                out += (CV[None, :, :] * inv[:, None, :]) @ ViB
+                if derivative:
+                    d_out += (CV[None, :, :] * d_inv[:, None, :]) @ ViB
         for (T, ZhB, CZ, _, _), at_rows, at_cols in parts:
             if at_rows.size and at_cols.size:
-                out[:, at_rows[:, None], at_cols] += _schur_evaluate(T, ZhB, CZ, s)
-        return out
+                part = _schur_evaluate(T, ZhB, CZ, s, derivative)
+                if derivative:
+                    out[:, at_rows[:, None], at_cols] += part[0]
+                    d_out[:, at_rows[:, None], at_cols] += part[1]
+                else:
+                    out[:, at_rows[:, None], at_cols] += part
+        return (out, d_out) if derivative else out
 
     def _block_plan(self, rows, cols):
         """What the block ``rows x cols`` needs, cached per block: the residue table restricted
@@ -259,22 +280,36 @@ def _schur_part(A, B, C):
     return T, np.ascontiguousarray(ZhB[:, cols]), np.ascontiguousarray(CZ[rows]), rows, cols
 
 
-def _schur_evaluate(T, ZhB, CZ, s):
-    """Back-substitution of ``(s I - T) X = Z^H B`` for all ``s`` at once, then ``C Z X``."""
+def _schur_evaluate(T, ZhB, CZ, s, derivative: bool = False):
+    """Back-substitution of ``(s I - T) X = Z^H B`` for all ``s`` at once, then ``C Z X``; with
+    ``derivative`` also ``d/dw = -j C Z (s I - T)^-1 X`` (a second solve)."""
     n, m = T.shape[0], ZhB.shape[1]
     if n <= SMALL_BLOCK:
         # small blocks (a command model, a Pade delay): one batched LAPACK solve beats a Python
         # loop over the states, most of all for the one- or two-frequency refinement calls
         M = s[:, None, None] * np.eye(n)[None] - T[None]
-        return CZ @ np.linalg.solve(M, np.broadcast_to(ZhB, (len(s), n, m)))
+        X = np.linalg.solve(M, np.broadcast_to(ZhB, (len(s), n, m)))
+        if not derivative:
+            return CZ @ X
+        return CZ @ X, -1j * (CZ @ np.linalg.solve(M, X))
+    X = _back_substitute(T, ZhB[None], s)
+    if not derivative:
+        return CZ @ X
+    return CZ @ X, -1j * (CZ @ _back_substitute(T, X, s))
+
+
+def _back_substitute(T, rhs, s):
+    """``(s I - T)^-1 rhs`` for upper-triangular ``T``, all ``s`` at once (``rhs`` of shape
+    (len(s) or 1, n, m))."""
+    n, m = T.shape[0], rhs.shape[2]
     X = np.empty((len(s), n, m), dtype=complex)
     diag = np.diag(T)
     for i in range(n - 1, -1, -1):
-        rhs = np.broadcast_to(ZhB[i], (len(s), m))
+        r = np.broadcast_to(rhs[:, i], (len(s), m))
         if i < n - 1:
-            rhs = rhs + T[i, i + 1:] @ X[:, i + 1:, :]
-        X[:, i, :] = rhs / (s - diag[i])[:, None]
-    return CZ @ X
+            r = r + T[i, i + 1:] @ X[:, i + 1:, :]
+        X[:, i, :] = r / (s - diag[i])[:, None]
+    return X
 
 
 def frequency_response(A, B, C, D, w, method: str = "auto") -> np.ndarray:

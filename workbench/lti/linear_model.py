@@ -553,7 +553,7 @@ class LinearModel:
         return frame.sort_values(["frequency", "real"], ignore_index=True)
 
     def freqresp(self, w, inputs=None, outputs=None, method: str = "auto", output_index=None,
-                 input_index=None) -> np.ndarray:
+                 input_index=None, derivative: bool = False):
         """Frequency response ``C (jw I - A)^-1 B + D``.
 
         The factorisation (eigen- or Schur decomposition, chosen and verified per model, see
@@ -571,15 +571,18 @@ class LinearModel:
             Restrict to these outputs and inputs by position, using this model's own
             factorisation (only the entries of the block are evaluated; the many few-frequency
             calls of a root refinement on a large controller read a few rows of it).
+        derivative : bool
+            Also the exact derivative with respect to frequency, per rad/s (automatic method).
 
         Returns
         -------
         ndarray, complex, shape (len(w), n_outputs, n_inputs)
+            With ``derivative``, the pair ``(response, d response / d w)``.
         """
-        if output_index is not None or input_index is not None:
+        if output_index is not None or input_index is not None or derivative:
             if inputs is not None or outputs is not None or method != "auto":
                 raise ValueError("give signal names or positions, with the automatic method")
-            return self._frequency_responder().evaluate(w, output_index, input_index)
+            return self._frequency_responder().evaluate(w, output_index, input_index, derivative)
         model = self if inputs is None and outputs is None else self.select(inputs, outputs)
         if method == "auto":
             return model._frequency_responder().evaluate(w)

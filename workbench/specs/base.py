@@ -60,6 +60,7 @@ import numpy as np
 
 from workbench.errors import SpecError
 from workbench.specs.frequency_function import FrequencyFunction, NotEvaluable, check_w_range
+from workbench.specs.shared_store import MISSING, SharedStore
 from workbench.specs.window import LevelBands
 
 SPEC_TYPES = ("hard", "soft", "summed", "check")
@@ -429,13 +430,14 @@ class Spec:
 _SHARED: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
-def analysis_memo(analysis) -> dict | None:
+def analysis_memo(analysis) -> SharedStore | None:
     """The shared-result store of ``analysis`` (None for an analysis that cannot be weakly
-    referenced or hashed: then nothing is shared)."""
+    referenced or hashed: then nothing is shared). An analysis run by the lockstep runner
+    (:mod:`workbench.specs.lockstep`) gives its ``wait_for`` as the store's wait hook."""
     try:
         memo = _SHARED.get(analysis)
         if memo is None:
-            memo = _SHARED[analysis] = {}
+            memo = _SHARED[analysis] = SharedStore(getattr(analysis, "wait_for", None))
         return memo
     except TypeError:
         return None
@@ -449,11 +451,11 @@ def shared_result(analysis, key, gradient: bool, compute):
     memo = analysis_memo(analysis)
     if memo is None:
         return compute()
-    hit = memo.get(("result", key, True))
-    if hit is None and not gradient:
-        hit = memo.get(("result", key, False))
-    if hit is None:
-        hit = memo[("result", key, bool(gradient))] = compute()
+    hit = memo.lookup(("result", key, True))
+    if hit is MISSING and not gradient:
+        hit = memo.lookup(("result", key, False))
+    if hit is MISSING:
+        hit = memo.compute(("result", key, bool(gradient)), compute)
     return hit
 
 
@@ -472,10 +474,25 @@ def analysis_path(analysis, kind: str, axis: str, gradient: bool = False) -> Fre
             if r.gradient is None:
                 raise _NoGradient
             return r.value, np.asarray(r.gradient).reshape(len(r.value), -1)
+    evaluate_with_dw = evaluate_gradient_with_dw = None
+    if getattr(analysis, "frequency_derivatives", False):
+        # the exact d/dw with the value in one request (a root's Newton step, a peak's slope)
+        def evaluate_with_dw(w):
+            r = analysis.response(kind, axis, np.asarray(w, dtype=float), gradient=False, frequency_derivative=True)
+            return r.value, r.d_w
+
+        if gradient:
+            def evaluate_gradient_with_dw(w):
+                r = analysis.response(kind, axis, np.asarray(w, dtype=float), gradient=True,
+                                      frequency_derivative=True)
+                if r.gradient is None:
+                    raise _NoGradient
+                return r.value, np.asarray(r.gradient).reshape(len(r.value), -1), r.d_w
     memo = analysis_memo(analysis)
-    grids = None if memo is None else memo.setdefault(("grids", kind, axis), {})
+    grids = None if memo is None else memo.child(("grids", kind, axis))
     return FrequencyFunction(evaluate=evaluate, evaluate_gradient=evaluate_gradient, exact=True,
-                             name=f"{kind} {axis}", grid_memo=grids, n_gains=len(analysis.gain_names))
+                             name=f"{kind} {axis}", grid_memo=grids, n_gains=len(analysis.gain_names),
+                             evaluate_with_dw=evaluate_with_dw, evaluate_gradient_with_dw=evaluate_gradient_with_dw)
 
 
 class _NoGradient(Exception):

@@ -44,6 +44,7 @@ from typing import Callable
 import numpy as np
 
 from workbench.errors import SpecError
+from workbench.specs.shared_store import MISSING, SharedStore
 
 LN10 = math.log(10.0)
 DB_PER_NEPER = 20.0 / LN10
@@ -102,9 +103,13 @@ class FrequencyFunction:
     name: str = "response"
     #: Optional store of scan grids (``grid`` results) shared by every FrequencyFunction of one
     #: analysis path, so specs scanning the same path over the same range scan it once.
-    grid_memo: dict | None = None
+    grid_memo: SharedStore | None = None
     #: Number of gains of the gradient, when known without evaluating.
     n_gains: int | None = None
+    #: Optional ``w -> (value, d value / d w)`` in one evaluation of the source (exact).
+    evaluate_with_dw: Callable | None = None
+    #: Optional ``w -> (value, d value / d gains, d value / d w)`` in one evaluation (exact).
+    evaluate_gradient_with_dw: Callable | None = None
 
     @property
     def has_gradient(self) -> bool:
@@ -129,11 +134,18 @@ class FrequencyFunction:
         v, g = self.evaluate_gradient(np.atleast_1d(np.asarray(w, dtype=float)))
         return np.asarray(v, dtype=complex), np.asarray(g, dtype=complex)
 
+    @property
+    def exact_dw(self) -> bool:
+        """True when ``d value / d w`` is exact (not the stencil of :meth:`dvalue_dw`)."""
+        return self.evaluate_dw is not None or self.evaluate_with_dw is not None
+
     def dvalue_dw(self, w) -> np.ndarray:
         """``d value / d w`` at ``w`` (complex, per rad/s)."""
         w = np.atleast_1d(np.asarray(w, dtype=float))
         if self.evaluate_dw is not None:
             return np.asarray(self.evaluate_dw(w), dtype=complex)
+        if self.evaluate_with_dw is not None:
+            return np.asarray(self.evaluate_with_dw(w)[1], dtype=complex)
         # A relative step far below any modal half-width (zeta*wn >= 1e-4 wn) keeps the stencil's
         # truncation error (h/width)^4 negligible while roundoff stays near eps/h ~ 1e-11.
         h = 1e-6 * np.maximum(w, 1e-12)
@@ -146,6 +158,9 @@ class FrequencyFunction:
         stencil points of :meth:`dvalue_dw` appended to ``w``), the same numbers as
         :meth:`value` and :meth:`dvalue_dw`."""
         w = np.atleast_1d(np.asarray(w, dtype=float))
+        if self.evaluate_with_dw is not None:
+            v, d = self.evaluate_with_dw(w)
+            return np.asarray(v, dtype=complex), np.asarray(d, dtype=complex)
         if self.evaluate_dw is not None:
             return self.value(w), self.dvalue_dw(w)
         h = 1e-6 * np.maximum(w, 1e-12)
@@ -156,7 +171,10 @@ class FrequencyFunction:
         """``(value, d value / d gains, d value / d w)`` at ``w`` with one evaluation of the
         source where it allows (see :meth:`value_and_dw`)."""
         w = np.atleast_1d(np.asarray(w, dtype=float))
-        if self.evaluate_dw is not None:
+        if self.evaluate_gradient_with_dw is not None:
+            v, g, d = self.evaluate_gradient_with_dw(w)
+            return np.asarray(v, dtype=complex), np.asarray(g, dtype=complex), np.asarray(d, dtype=complex)
+        if self.evaluate_dw is not None or self.evaluate_with_dw is not None:
             v, g = self.value_and_gradient(w)
             return v, g, self.dvalue_dw(w)
         h = 1e-6 * np.maximum(w, 1e-12)
@@ -171,14 +189,17 @@ class FrequencyFunction:
         lo, hi = check_w_range(w_range)
         key = (lo, hi, int(points_per_decade), bool(refine))
         if self.grid_memo is not None:
-            hit = self.grid_memo.get(key)
-            if hit is None:
-                hit = self._grid(lo, hi, points_per_decade, refine)
-                for a in hit:
-                    a.setflags(write=False)       # shared between specs: never modified
-                self.grid_memo[key] = hit
+            hit = self.grid_memo.lookup(key)
+            if hit is MISSING:
+                hit = self.grid_memo.compute(key, lambda: self._shared_grid(lo, hi, points_per_decade, refine))
             return hit
         return self._grid(lo, hi, points_per_decade, refine)
+
+    def _shared_grid(self, lo, hi, points_per_decade, refine):
+        w, v = self._grid(lo, hi, points_per_decade, refine)
+        for a in (w, v):
+            a.setflags(write=False)       # shared between specs: never modified
+        return w, v
 
     def _grid(self, lo, hi, points_per_decade, refine):
         if self.data_w is not None:
@@ -314,8 +335,19 @@ def integrated(f: FrequencyFunction) -> FrequencyFunction:
             v, g = f.value_and_gradient(w)
             return v / (1j * w), g / (1j * w)[:, None]
     dw = lambda w: f.dvalue_dw(w) / (1j * w) - f.value(w) / (1j * w ** 2)
-    return FrequencyFunction(evaluate=ev, evaluate_gradient=evg, evaluate_dw=dw, exact=f.exact,
-                             grid_points=f.grid_points, data_w=f.data_w, name=f"integral of {f.name}")
+    with_dw = with_gradient_dw = None
+    if f.evaluate_with_dw is not None:
+        def with_dw(w):
+            v, d = f.value_and_dw(w)
+            return v / (1j * w), d / (1j * w) - v / (1j * w ** 2)
+
+        if f.evaluate_gradient_with_dw is not None:
+            def with_gradient_dw(w):
+                v, g, d = f.value_gradient_and_dw(w)
+                return v / (1j * w), g / (1j * w)[:, None], d / (1j * w) - v / (1j * w ** 2)
+    return FrequencyFunction(evaluate=ev, evaluate_gradient=evg, evaluate_dw=None if with_dw else dw, exact=f.exact,
+                             grid_points=f.grid_points, data_w=f.data_w, name=f"integral of {f.name}",
+                             n_gains=f.n_gains, evaluate_with_dw=with_dw, evaluate_gradient_with_dw=with_gradient_dw)
 
 
 def sampled_function(w, values, gradient=None, name: str = "sampled response") -> FrequencyFunction:
@@ -390,12 +422,14 @@ NEWTON_SLOPE_STEP = 1e-6
 NEWTON_ACCEPT = 1e-9
 
 
-def solve_brackets(fn: Callable[[np.ndarray], np.ndarray], ta, tb, ha, hb, max_iterations: int = 200):
+def solve_brackets(fn: Callable[[np.ndarray], np.ndarray], ta, tb, ha, hb, max_iterations: int = 200,
+                   fn_and_slope: Callable | None = None):
     """Roots of ``fn(t)`` in every bracket ``[ta, tb]`` (``ha``, ``hb`` of opposite signs) at once.
 
     Safeguarded Newton iteration on all brackets together: each iteration makes *one* call of
     ``fn`` with, per unconverged bracket, the iterate and its two central-difference neighbours
-    (the slope); a Newton step that leaves the current bracket (or has no finite slope) is
+    (the slope), or one call of ``fn_and_slope`` at the iterates when the caller has the exact
+    slope (a third of the points); a Newton step that leaves the current bracket (or has no finite slope) is
     replaced by bisection, and the bracket shrinks around the sign change after every iteration,
     so a root is always found (a pole on the axis is converged to as well; the caller rejects
     it by its residual). Converged when the step is below ``ROOT_XTOL + ROOT_RTOL |t|``, the
@@ -407,6 +441,8 @@ def solve_brackets(fn: Callable[[np.ndarray], np.ndarray], ta, tb, ha, hb, max_i
         ``fn(t) -> real ndarray``, vectorised over ``t`` (here ``t = ln w``).
     ta, tb, ha, hb : ndarray
         Bracket ends and the function's values there.
+    fn_and_slope : callable, optional
+        ``t -> (fn(t), d fn / dt)``, exact; used instead of the central difference.
 
     Returns
     -------
@@ -426,8 +462,11 @@ def solve_brackets(fn: Callable[[np.ndarray], np.ndarray], ta, tb, ha, hb, max_i
     d = NEWTON_SLOPE_STEP
     for _ in range(max_iterations):
         tk = t[active]
-        vals = np.asarray(fn(np.concatenate([tk, tk - d, tk + d])), dtype=float).reshape(3, -1)
-        g0, gm, gp = vals
+        if fn_and_slope is not None:
+            g0, slope = (np.asarray(x, dtype=float) for x in fn_and_slope(tk))
+        else:
+            g0, gm, gp = np.asarray(fn(np.concatenate([tk, tk - d, tk + d])), dtype=float).reshape(3, -1)
+            slope = (gp - gm) / (2 * d)
         zero = g0 == 0
         same = np.sign(g0) == np.sign(ha[active])
         a_new = np.where(same & ~zero, tk, ta[active])
@@ -436,7 +475,7 @@ def solve_brackets(fn: Callable[[np.ndarray], np.ndarray], ta, tb, ha, hb, max_i
         ha[active] = np.where(same & ~zero, g0, ha[active])
         hb[active] = np.where(~same & ~zero, g0, hb[active])
         with np.errstate(divide="ignore", invalid="ignore"):
-            tn = tk - g0 * (2 * d) / (gp - gm)
+            tn = tk - g0 / slope
         bad = ~np.isfinite(tn) | (tn <= a_new) | (tn >= b_new)
         tn = np.where(bad, 0.5 * (a_new + b_new), tn)
         tn = np.where(zero, tk, tn)
@@ -482,8 +521,14 @@ def crossings(f: FrequencyFunction, w, v, h: Callable[[np.ndarray], np.ndarray],
         if accept is None or accept(v[i]):
             out.append(float(w[i]))
     if idx.size:
+        fn_and_slope = None
+        if f.exact_dw:
+            def fn_and_slope(t):
+                w_t = np.exp(t)
+                H, D = f.value_and_dw(w_t)
+                return h(H), directional_slope(h, H, w_t * D)
         t = solve_brackets(lambda t: h(f.value(np.exp(t))), np.log(w[idx]), np.log(w[idx + 1]),
-                            hv[idx], hv[idx + 1])
+                           hv[idx], hv[idx + 1], fn_and_slope=fn_and_slope)
         wr = np.exp(t)
         vr = f.value(wr)
         with np.errstate(all="ignore"):
@@ -536,18 +581,24 @@ MAXIMIZE_TOL = 2e-9
 OBJECTIVE_STEP = 1e-7
 
 
+def directional_slope(func, H, D):
+    """``d func(H(t)) / dt`` given ``H`` and ``dH/dt = D`` (complex arrays): a central difference
+    of ``func`` (algebraic in the H plane, free of the response's resonances) along ``D``, with a
+    step of relative size ``OBJECTIVE_STEP`` in H."""
+    with np.errstate(all="ignore"):
+        delta = OBJECTIVE_STEP / np.maximum(np.abs(D / H), 1e-300)
+        delta = np.where(np.isfinite(delta), np.minimum(delta, 1e-3), 1e-3)
+        hi = np.asarray(func(H + delta * D), dtype=float)
+        lo = np.asarray(func(H - delta * D), dtype=float)
+    return (hi - lo) / (2.0 * delta)
+
+
 def _objective_slope(f: FrequencyFunction, objective, t):
     """``d objective(H(e^t)) / dt`` at ``t`` (array): the exact ``dH/dt = w dH/dw`` of the source
     along a central difference of the (algebraic, resonance-free) objective in the H plane."""
     w = np.exp(t)
     H, D = f.value_and_dw(w)
-    D = w * D
-    with np.errstate(all="ignore"):
-        delta = OBJECTIVE_STEP / np.maximum(np.abs(D / H), 1e-300)
-        delta = np.where(np.isfinite(delta), np.minimum(delta, 1e-3), 1e-3)
-        hi = np.asarray(objective(H + delta * D), dtype=float)
-        lo = np.asarray(objective(H - delta * D), dtype=float)
-    return (hi - lo) / (2.0 * delta)
+    return directional_slope(objective, H, w * D)
 
 
 def maximize(f: FrequencyFunction, w, v, objective: Callable[[np.ndarray], np.ndarray]):
