@@ -434,11 +434,11 @@ class PointResponses:
         in_cols = n_loop_cols + in_at
 
         def split(block):
-            c = np.ascontiguousarray
-            z_v = c(block[:, :n_z, :n_v])
-            return {"z_v": z_v, "z_y": c(block[:, :n_z, n_v:n_loop_cols]),
-                    "u_v": c(block[:, n_z:n_loop_rows, :n_v]), "u_y": c(block[:, n_z:n_loop_rows, n_v:n_loop_cols]),
-                    "zv": c(z_v[:, graph.rows][:, :, graph.cols]),
+            # views, not copies: the batched products take strided operands as fast
+            z_v = block[:, :n_z, :n_v]
+            return {"z_v": z_v, "z_y": block[:, :n_z, n_v:n_loop_cols],
+                    "u_v": block[:, n_z:n_loop_rows, :n_v], "u_y": block[:, n_z:n_loop_rows, n_v:n_loop_cols],
+                    "zv": z_v[:, graph.rows][:, :, graph.cols],
                     "o_v": block[k, out_rows, :n_v], "o_y": block[k, out_rows, n_v:n_loop_cols],
                     "direct": block[k, out_rows, in_cols], "z_e": block[k, :n_z, in_cols][:, :, None],
                     "u_e": block[k, n_z:n_loop_rows, in_cols][:, :, None]}

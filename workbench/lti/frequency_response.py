@@ -181,28 +181,40 @@ class FrequencyResponder:
         if self.method == "direct":
             B, C = (self.B, self.C) if full else (self.B[:, cols], self.C[rows])
             return _direct(self.A, B, C, D, s, derivative)
-        out = np.empty((len(w),) + D.shape, dtype=complex)
-        out[...] = D
-        d_out = np.zeros_like(out) if derivative else None
         if full:
             reached_R, parts = self._residues, [(p, p[3], p[4]) for p in self._schur_parts]
         else:
             reached_R, parts = self._block_plan(rows, cols)
+        # zero-filled (calloc: untouched pages cost nothing), then the modal entries and the few
+        # non-zero feedthroughs written once each: a controller's blocks are mostly zeros
+        shape = (len(w),) + D.shape
+        out = np.zeros(shape, dtype=complex)
+        d_out = np.zeros(shape, dtype=complex) if derivative else None
+        d_flat = D.reshape(-1)
+        written = None
         if len(self._lam):
             inv = 1.0 / (s[:, None] - self._lam[None, :])
             # d/dw 1/(jw - lambda) = -j / (jw - lambda)^2
             d_inv = -1j * inv * inv if derivative else None
             if reached_R is not None:
                 reached, R = reached_R
-                out.reshape(len(w), -1)[:, reached] += inv @ R
+                in_order = reached.size == d_flat.size and np.array_equal(reached, np.arange(reached.size))
+                where = slice(None) if in_order else reached
+                out.reshape(len(w), -1)[:, where] = inv @ R + d_flat[reached]
                 if derivative:
-                    d_out.reshape(len(w), -1)[:, reached] += d_inv @ R
+                    d_out.reshape(len(w), -1)[:, where] = d_inv @ R
+                written = reached
             else:
                 # (nw, p, n) @ (n, m): one batched matrix product over all frequencies
                 CV, ViB = self._CV[rows], self._ViB[:, cols]
                 out += (CV[None, :, :] * inv[:, None, :]) @ ViB
                 if derivative:
                     d_out += (CV[None, :, :] * d_inv[:, None, :]) @ ViB
+        feedthrough = np.flatnonzero(d_flat)
+        if written is not None and feedthrough.size:
+            feedthrough = feedthrough[~np.isin(feedthrough, written)]
+        if feedthrough.size:
+            out.reshape(len(w), -1)[:, feedthrough] += d_flat[feedthrough]
         for (T, ZhB, CZ, _, _), at_rows, at_cols in parts:
             if at_rows.size and at_cols.size:
                 part = _schur_evaluate(T, ZhB, CZ, s, derivative)

@@ -601,6 +601,22 @@ def _objective_slope(f: FrequencyFunction, objective, t):
     return directional_slope(objective, H, w * D)
 
 
+def _stationary_maximum(f: FrequencyFunction, objective, lo: float, hi: float, best: float):
+    """``(w, objective)`` at the stationary point of the objective in ``[lo, hi]`` (``t = ln w``)
+    when the exact slope changes sign there from + to - and the point is not below ``best``;
+    else None."""
+    slope = _objective_slope(f, objective, np.array([lo, hi]))
+    if not (np.all(np.isfinite(slope)) and slope[0] > 0 > slope[1]):
+        return None
+    fn = lambda t: _objective_slope(f, objective, t)
+    wt = float(np.exp(solve_brackets(fn, [lo], [hi], [slope[0]], [slope[1]])[0]))
+    with np.errstate(all="ignore"):
+        ot = float(objective(f.value([wt]))[0])
+    if not ot >= best - 64 * np.finfo(float).eps * max(1.0, abs(best)):
+        return None
+    return wt, max(ot, best)
+
+
 def maximize(f: FrequencyFunction, w, v, objective: Callable[[np.ndarray], np.ndarray]):
     """Frequency (rad/s) and value of the maximum of ``objective(values)`` over the scan grid
     ``w`` (rad/s), ``v``, refined on the exact function between the neighbours of the best grid
@@ -614,7 +630,9 @@ def maximize(f: FrequencyFunction, w, v, objective: Callable[[np.ndarray], np.nd
     ``sqrt(eps)`` (the maximum is flat), so the Danskin gradient taken there is the derivative of
     the maximum. Where the slope does not change sign in the bracket (a kink of the Nichols
     diamond gauge, a maximum at a bracket end), the zoom continues to ``MAXIMIZE_TOL``. Never
-    returns less than the best grid point.
+    returns less than the best grid point. A source with the exact frequency derivative
+    (:attr:`FrequencyFunction.exact_dw`) first tries the stationary-point solve on the grid
+    bracket itself (no zoom: a handful of points instead of ~70).
     """
     ov = objective(v)
     if not np.any(np.isfinite(ov)):
@@ -624,6 +642,13 @@ def maximize(f: FrequencyFunction, w, v, objective: Callable[[np.ndarray], np.nd
     if not (f.exact and 0 < i < len(w) - 1):
         return best_w, best
     lo, hi = math.log(w[i - 1]), math.log(w[i + 1])
+    if f.exact_dw:
+        # with the exact slope the stationary point is solved for on the grid bracket directly;
+        # the zoom below remains for kinks, slopes that do not change sign, and a stationary
+        # point that is not above the best grid point (a minimum, a lesser maximum)
+        found = _stationary_maximum(f, objective, lo, hi, best)
+        if found is not None:
+            return found
     k = MAXIMIZE_POINTS
     for round_ in range(24):
         ts = np.linspace(lo, hi, k)
