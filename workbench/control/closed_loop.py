@@ -17,7 +17,11 @@ Speed by structure: ``Sigma(jw)`` is formed once per frequency grid from the pla
 response (:meth:`LinearModel.freqresp`, factorised once) and the small controller system's,
 ``Sigma = Cf_oe + Cf_oy G Cf_ue`` (the controller part never feeds the plant back without a
 gain, so no inverse is needed); gain-dependent paths are then batched ``m x m`` solves per
-frequency, ``m`` being the number of gain uses (about 10-25).
+frequency, ``m`` being the number of gain uses (about 10-25). Because the gains only feed
+forward inside the controller, the same loop closes at the plant inputs with ``n_u x n_u``
+solves (:mod:`workbench.control.actuator_loop`, the form used whenever it applies), which also
+gives the exact frequency derivative of every path and evaluates many paths' refinement points
+in one batch (:meth:`DesignAnalysis.responses`).
 
 The state-space closed loop uses the same LFT on the state-space ``Sigma`` (``A_cl = A + B2
 Gamma (I - D22 Gamma)^-1 C2``), with the analytic derivative of ``A_cl``.
@@ -442,10 +446,15 @@ class DesignAnalysis:
                 out[index] = exc
                 continue
             batches[derivative].append((index, kind, axis, w, gradient, path))
-        for derivative, batch in batches.items():
-            if batch:
-                for index, response in self._point_batch(batch, derivative):
-                    out[index] = response
+        if batches[True]:
+            # one batch: the derivative costs less than a second pass over controller and loop
+            batch = sorted(batches[True] + batches[False], key=lambda b: b[0])
+            for index, response in self._point_batch(batch, True):
+                out[index] = response if requests[index][4:5] == (True,) else Response(
+                    response.w, response.value, response.gradient, response.name)
+        elif batches[False]:
+            for index, response in self._point_batch(batches[False], False):
+                out[index] = response
         return out
 
     def _point_batch(self, batch, derivative: bool):

@@ -22,7 +22,9 @@ and returns a dict of documented keys. With ``gradient=True`` (only for a source
   ``w180``, a rate-limit onset) is found by :func:`crossings` / :func:`solve_brackets` and
   differentiated implicitly (:func:`implicit_derivative`):
   ``dw/dg = -(dh/dH dH/dg) / (dh/dH dH/dw)``; ``dH/dw`` comes from the model's resolvent
-  (``-j C (jwI - A)^-2 B``) or a 4-point central stencil on the exact response;
+  (``-j C (jwI - A)^-2 B``), from the analysis (its exact derivative through the closed loop,
+  one evaluation with the value) or a 4-point central stencil on the exact response; with an
+  exact ``dH/dw`` each Newton step of a root costs one frequency point;
 - a peak (DRP, the worst point of a Nichols curve) is found by :func:`maximize` and follows the
   Danskin / active-point rule: the derivative of a maximum is the partial derivative at the
   maximising frequency (:func:`local_response`);

@@ -11,8 +11,8 @@ advances to its next request, the requests of all specs are answered in one batc
 and every spec resumes: a few dozen batches instead of hundreds of calls.
 
 How: each spec runs in its own thread, but only one thread runs at a time and always in the
-same order (a baton passed from spec to spec in list order, then to the coordinator, which
-answers the batch), so the evaluation is deterministic: the same requests in the same batches
+same order (a baton, a plain lock, passed from spec to spec in list order, then to the
+coordinator, which answers the batch), so the evaluation is deterministic: the same requests in the same batches
 on every run, and no two specs ever touch shared state at once. Results several specs share
 (:mod:`workbench.specs.shared_store`) are computed once: a spec that needs one another spec is
 still computing waits (is parked) until it is done. A spec's exception is re-raised by
@@ -68,6 +68,7 @@ class LockstepAnalysis:
         self._back.acquire()
         self._aborted = False
         self._tasks: dict[int, _Task] = {}       # by thread identity
+        self._following: dict[int, _Task] = {}   # the next task of the current round, by index
 
     def __getattr__(self, name):
         # everything but response/wait_for is the wrapped analysis' (only one thread runs at
@@ -107,10 +108,20 @@ class LockstepAnalysis:
         if self._aborted:
             raise _Aborted
 
+    def _pass_baton(self, task: _Task):
+        """Hand the baton to the task after ``task`` in this round's order, or back to the
+        coordinator after the last (one hand-over per task per round, not two)."""
+        following = self._following.get(task.index)
+        if following is None:
+            self._back.release()
+        else:
+            following.state = _READY
+            following.turn.release()
+
     def _yield(self, task: _Task, state: str):
-        """Give the baton back to the coordinator and wait for it again."""
+        """Pass the baton on and wait for it again."""
         task.state = state
-        self._back.release()
+        self._pass_baton(task)
         self._wait_turn(task)
 
     def _run_task(self, task: _Task, gradient: bool):
@@ -122,11 +133,13 @@ class LockstepAnalysis:
         except BaseException as exc:              # re-raised by evaluate_specs, in list order
             task.error = exc
         task.state = _DONE
-        self._back.release()
+        self._pass_baton(task)
 
-    def _give_turn(self, task: _Task):
-        task.state = _READY
-        task.turn.release()
+    def _run_round(self, order: list):
+        """Let every task of ``order`` run to its next request (or its end), in order."""
+        self._following = {a.index: b for a, b in zip(order, order[1:])}
+        order[0].state = _READY
+        order[0].turn.release()
         self._back.acquire()
 
     def run(self, specs: Sequence, gradient: bool) -> list:
@@ -140,8 +153,7 @@ class LockstepAnalysis:
         try:
             runnable = list(tasks)
             while runnable:
-                for task in runnable:
-                    self._give_turn(task)
+                self._run_round(runnable)
                 waiting = [t for t in tasks if t.state == _REQUEST]
                 if waiting:
                     answers = self._analysis.responses([t.request for t in waiting])
