@@ -1,0 +1,25 @@
+"""Closed-loop time simulation of a design (Ch. 7 of the dissertation).
+
+Stage between ``optimize`` and ``report``: it imports ``lti``, ``control`` and ``design`` and is
+imported by ``report`` and ``cli`` only. Public:
+
+* :class:`ClosedLoopSimulation`, :class:`SimulationResult` (:mod:`.closed_loop_simulation`): a
+  design's loop flown with actuator position and rate saturations, the controller continuous
+  or sampled (Tustin law, zero-order hold);
+* :class:`SaturatingSystem`, :class:`LimitedActuator` (:mod:`.saturating_system`): the exact
+  piecewise-linear stepping;
+* :class:`StickTrace`, :func:`read_stick_csv`, :func:`step_input`, :func:`sine_input`
+  (:mod:`.stick_inputs`);
+* :func:`turbulence_noise`, :func:`rms_relative_error`, :func:`record_length`
+  (:mod:`.turbulence`);
+* :func:`autospectrum`, :func:`band_rms`, :func:`pilot_cutoff` (:mod:`.spectra`).
+"""
+from workbench.simulation.closed_loop_simulation import ClosedLoopSimulation, SimulationResult
+from workbench.simulation.saturating_system import LimitedActuator, SaturatingSystem
+from workbench.simulation.spectra import autospectrum, band_rms, pilot_cutoff
+from workbench.simulation.stick_inputs import StickTrace, read_stick_csv, sine_input, step_input
+from workbench.simulation.turbulence import record_length, rms_relative_error, turbulence_noise
+
+__all__ = ["ClosedLoopSimulation", "SimulationResult", "LimitedActuator", "SaturatingSystem", "autospectrum",
+           "band_rms", "pilot_cutoff", "StickTrace", "read_stick_csv", "sine_input", "step_input", "record_length",
+           "rms_relative_error", "turbulence_noise"]
