@@ -15,7 +15,8 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "workbench"
 #: The data flow, lowest first (DESIGN.md "Data flows one way"; ``errors`` and ``config`` are
 #: the common base every stage may use).
-STAGES = ("errors", "config", "lti", "aircraft", "control", "specs", "design", "optimize", "report", "cli")
+STAGES = ("errors", "config", "lti", "aircraft", "control", "specs", "design", "optimize", "simulation", "report",
+          "cli")
 
 
 def _stage(module: str) -> str | None:

@@ -2,7 +2,8 @@
 
 Stages, in the one-way order of the data flow (a lower stage never imports a higher one):
 ``config`` -> ``lti`` -> ``aircraft`` -> ``control`` -> ``specs`` -> ``design`` -> ``optimize``
--> ``report`` -> ``cli``. See ``README.md`` for the map and ``DESIGN.md`` for the contracts.
+-> ``simulation`` -> ``report`` -> ``cli``. See ``README.md`` for the map and ``DESIGN.md`` for
+the contracts.
 
 The front door for Python users (each name is the stage's own, loaded on first use so that
 ``import workbench`` stays light)::

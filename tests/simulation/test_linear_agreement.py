@@ -1,0 +1,84 @@
+"""Without saturation the simulation is the closed loop's linear response, to 1e-8.
+
+Independent source: ``scipy.signal.lsim`` (its own matrix-exponential solution with the input
+linear between samples) on the state-space models ``design loops`` writes
+(``Architecture.loop_model("command", ...)`` and ``Architecture.closed_loop``), for a step and
+for a random stick small enough that no actuator limit is reached (the test checks that too).
+The sampled controller converges to the continuous one at first order in the sample time (the
+zero-order hold's half-sample delay), and its plant side equals plant x actuator by frequency
+response.
+"""
+import numpy as np
+import pytest
+import scipy.signal
+
+from workbench.simulation import ClosedLoopSimulation, StickTrace, step_input
+
+
+def _lsim(model, u, t):
+    return scipy.signal.lsim((model.A, model.B, model.C, model.D), u, t)[1].reshape(len(t), -1)
+
+
+@pytest.mark.parametrize("name,axis", [("heave", "heave"), ("latdir", "roll"), ("latdir", "yaw")])
+def test_step_equals_the_command_loop(request, name, axis):
+    """A 0.5 in step: the response and the command model agree with lsim of the command loop
+    to 1e-8 of their peak."""
+    design = request.getfixturevalue(name)
+    arch, g = design.architecture, design.initial_gains
+    res = ClosedLoopSimulation(arch, g).run(step_input(axis, 0.5), duration=8.0, output_rate=100.0)
+    assert all(v["rate_s"] == v["position_s"] == 0 for v in res.saturation.values())
+    y = _lsim(arch.loop_model("command", axis, g), np.full(len(res.time), 0.5), res.time)
+    for j, sig in enumerate((f"{axis}/response", f"{axis}/command_model")):
+        peak = np.max(np.abs(y[:, j]))
+        assert peak > 1e-3
+        assert np.max(np.abs(res.signals[sig] - y[:, j])) <= 1e-8 * peak, sig
+
+
+@pytest.mark.parametrize("name", ["heave", "latdir"])
+def test_random_sticks_equal_the_closed_loop(request, name):
+    """Random sticks on every axis at 50 Hz samples (linear between them): every output of the
+    closed loop (actuators, strains, plant outputs) agrees with lsim of closed_loop.npz's model
+    to 1e-8 of its peak, the internal step (1 ms) being finer than the input's samples."""
+    design = request.getfixturevalue(name)
+    arch, g = design.architecture, design.initial_gains
+    sim = ClosedLoopSimulation(arch, g)
+    rng = np.random.default_rng(7)
+    t_in = np.arange(0, 6.0 + 1e-9, 0.02)
+    trace = StickTrace(t_in, {a: 0.05 * rng.standard_normal(t_in.size) for a in sim.stick_axes}, "random")
+    res = sim.run(trace, duration=6.0, output_rate=50.0)
+    assert all(v["rate_s"] == v["position_s"] == 0 for v in res.saturation.values())
+    cl = arch.closed_loop(g)
+    u = np.zeros((len(res.time), cl.n_inputs))
+    for a in sim.stick_axes:
+        u[:, cl.input_index(f"{a}/stick")[0]] = trace.values[a]
+    y = _lsim(cl, u, res.time)
+    for j, out in enumerate(cl.outputs):
+        peak = np.max(np.abs(y[:, j]))
+        assert np.max(np.abs(res.signals[out] - y[:, j])) <= 1e-8 * max(peak, 1e-300), out
+
+
+def test_sampled_controller_converges_at_first_order(heave):
+    """The Tustin law with a zero-order hold approaches the continuous loop as the rate grows;
+    the error of a step response halves when the rate doubles (the hold's delay h/2 dominates)."""
+    arch, g = heave.architecture, heave.initial_gains
+    ref = ClosedLoopSimulation(arch, g).run(step_input("heave", 0.5), duration=6.0, output_rate=100.0)
+    err = []
+    for rate in (100, 200, 400):
+        res = ClosedLoopSimulation(arch, g, controller_rate=rate).run(step_input("heave", 0.5), duration=6.0,
+                                                                      output_rate=100.0)
+        err.append(np.max(np.abs(res.signals["heave/response"] - ref.signals["heave/response"])))
+    peak = np.max(np.abs(ref.signals["heave/response"]))
+    assert err[0] < 0.02 * peak
+    assert 1.6 < err[0] / err[1] < 2.5 and 1.6 < err[1] / err[2] < 2.5, err
+
+
+def test_plant_side_is_plant_times_actuator(heave):
+    """The sampled case's plant side (the loop with the breaks open) from the injection to each
+    plant output equals the plant's frequency response times the actuator's transfer."""
+    arch = heave.architecture
+    ps = ClosedLoopSimulation(arch, heave.initial_gains, controller_rate=100).plant_side
+    w = np.geomspace(0.1, 100, 40)
+    ax = arch.realised_axes["heave"]
+    got = ps.freqresp(w, inputs=["heave/injection"], outputs=list(arch.plant.outputs))[:, :, 0]
+    want = arch.plant.freqresp(w, inputs=[ax.actuator_input])[:, :, 0] * ax.actuator.transfer(w)[:, None]
+    assert np.allclose(got, want, rtol=1e-9, atol=1e-12 * np.abs(want).max())
