@@ -73,7 +73,7 @@ def _sample(segments, t):
     return out
 
 
-@pytest.mark.parametrize("step,tolerance", [(1e-3, 2e-3), (1e-4, 2e-4)])
+@pytest.mark.parametrize("step,tolerance", [(1e-3, 1e-3), (1e-4, 1e-5)])
 def test_limited_actuator_matches_event_located_integration(step, tolerance):
     """A 5 in, 12 rad/s sinusoidal command into an actuator limited to 3 in and 40 in/s: the
     position agrees with the event-located reference within ``tolerance`` (in) for the step,

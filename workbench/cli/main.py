@@ -230,6 +230,30 @@ def _cmd_export_controller(args) -> int:
     return 0
 
 
+def _cmd_simulate(args) -> int:
+    from workbench.report.simulation_figures import write_simulation_figures
+    from workbench.simulation.simulation_files import simulate_design
+
+    if args.nonlinear:
+        raise WorkbenchError("--nonlinear is not available yet: the simulation closes the loop around "
+                             "the design's linear plant", "command line")
+    for flag, value in (("--duration", args.duration), ("--rate", args.rate), ("--output-rate", args.output_rate)):
+        if value is not None and not value > 0:
+            raise WorkbenchError(f"{flag} must be positive, got {value:g}", "command line")
+    gains = list(args.compare) if args.compare else ([args.gains] if args.gains else None)
+    runs, written = simulate_design(args.design, args.out, gains=gains, input_csv=args.input, step=args.step,
+                                    turbulence_seed=args.turbulence, duration=args.duration,
+                                    output_rate=args.output_rate, controller_rate=args.rate)
+    written += write_simulation_figures(runs, args.out)
+    for label, result in runs:
+        sat = ", ".join(f"{a} {v['rate_s']:.2f} s rate / {v['position_s']:.2f} s position"
+                        for a, v in result.saturation.items())
+        print(f"{label}: {result.time[-1]:g} s; at the limits: {sat or 'no limited actuator'}")
+    for path in written:
+        print(path)
+    return 0
+
+
 def _cmd_report(args) -> int:
     from workbench.report.html import write_report
 
@@ -456,6 +480,30 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also write the discrete laws (Tustin, each notch prewarped at its frequency)")
     p.add_argument("--format", choices=("npz", "mat"), default="npz", help="model file format")
     p.set_defaults(func=_cmd_export_controller)
+
+    p = sub.add_parser("simulate", help="fly a design's closed loop in time: sticks, CETI turbulence, actuator "
+                                        "saturations; write simulation.csv, simulation.json and figures")
+    p.add_argument("design", metavar="DESIGN.yaml", help="the design file (docs/design_file.md)")
+    p.add_argument("--gains", metavar="result.json", default=None,
+                   help="the gains of this result file (default: the design's initial gains)")
+    p.add_argument("--compare", nargs="+", metavar="result.json", default=None,
+                   help="replay the same sticks and turbulence through each of these gain sets (one folder each)")
+    inputs = p.add_mutually_exclusive_group()
+    inputs.add_argument("--input", metavar="STICK.csv", default=None,
+                        help="stick trace: time [s] then one column per stick [in], named by axis or stick")
+    inputs.add_argument("--step", metavar="AXIS[=AMPLITUDE]", default=None, help="a step of AMPLITUDE in (default 1)")
+    p.add_argument("--turbulence", type=int, metavar="SEED", default=None,
+                   help="CETI turbulence: unit white noise of this seed through the design's turbulence filters")
+    p.add_argument("--duration", type=float, metavar="S", default=None,
+                   help="seconds (default: the stick file's length, else 10)")
+    p.add_argument("--rate", type=float, metavar="HZ", default=None,
+                   help="sample the controller at HZ (the exported Tustin law, zero-order hold on its output); "
+                        "default continuous")
+    p.add_argument("--output-rate", type=float, metavar="HZ", default=100.0, help="recorded samples per s (100)")
+    p.add_argument("--nonlinear", action="store_true", help="close the loop around the nonlinear aircraft "
+                                                           "(not available yet)")
+    p.add_argument("--out", metavar="DIR", required=True, help="folder for the records and figures")
+    p.set_defaults(func=_cmd_simulate)
 
     p = sub.add_parser("report", help="render the HTML report of one or more result folders")
     p.add_argument("results", nargs="+", metavar="RESULT_DIR",

@@ -317,6 +317,8 @@ class ClosedLoopSimulation:
                 units.update({f"{a}/ucmd": u, f"{a}/actuator": u, f"{a}/actuator_rate": f"{u}/s",
                               f"turbulence/{a}": u})
             units[f"{a}/stick"] = "in"
+            if len(ax.response) == 1 and next(iter(ax.response)) in self.model.units:
+                units[f"{a}/response"] = units[f"{a}/command_model"] = self.model.units[next(iter(ax.response))]
         saturation, saturated = {}, {}
         actuators = [a for a in self.actuators if a.limited]
         for j, act in enumerate(actuators):
