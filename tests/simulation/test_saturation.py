@@ -97,4 +97,4 @@ def test_limits_hold_in_the_designed_loop(latdir):
     R_yaw = arch.actuator_limits()["yaw"]["rate_limit"]
     assert np.max(np.abs(res.signals["yaw/actuator_rate"])) <= R_yaw * (1 + 1e-12)
     assert res.saturation["yaw"]["rate_s"] > 0.0
-    assert res.saturated["yaw"].any()
+    assert (abs(res.limit_modes["yaw"]) == 1).any()

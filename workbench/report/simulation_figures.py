@@ -51,8 +51,9 @@ def time_history_figure(runs: Sequence[tuple[str, object]]):
                 ax.plot(res.time, res.signals[n], style, color=design_color(i), linewidth=0.9,
                         label=f"{label} {n}" if len(runs) > 1 else n)
                 axis = n.split("/")[0]
-                if kind == "actuator" and axis in res.saturated and res.saturated[axis].any():
-                    ax.fill_between(res.time, 0, 1, where=res.saturated[axis], transform=ax.get_xaxis_transform(),
+                limited = res.limit_modes.get(axis)
+                if kind == "actuator" and limited is not None and limited.any():
+                    ax.fill_between(res.time, 0, 1, where=limited != 0, transform=ax.get_xaxis_transform(),
                                     **SATURATION_SHADE)
         unit = runs[0][1].units.get(names[0], "")
         ax.set_ylabel(f"{kind} ({unit})" if unit else kind)

@@ -62,8 +62,9 @@ class SimulationResult:
         Units of the signals that have them.
     saturation : dict
         Per limited actuator: ``rate_s`` and ``position_s``, the time (s) spent at each limit.
-    saturated : dict of str to ndarray of bool
-        Per limited actuator, whether it is at a limit at each output time.
+    limit_modes : dict of str to ndarray of int8
+        Per limited actuator, at each output time: 0 linear, +-1 at the rate limit, +-2 at the
+        position limit (the sign: which side).
     metadata : dict
         Design, gains, grid, turbulence seed, controller, inputs.
     """
@@ -72,7 +73,7 @@ class SimulationResult:
     signals: dict
     units: dict = field(default_factory=dict)
     saturation: dict = field(default_factory=dict)
-    saturated: dict = field(default_factory=dict)
+    limit_modes: dict = field(default_factory=dict)
     metadata: dict = field(default_factory=dict)
 
     def summary(self) -> dict:
@@ -116,14 +117,14 @@ def time_grid(duration: float, output_rate: float, controller_rate: float | None
     return 1.0 / (base * q), base // fo * q, base // fc * q, n_out
 
 
-def _limited_actuators(architecture: "Architecture", states) -> list[LimitedActuator]:
+def _limited_actuators(architecture: "Architecture", states, position_limits: bool = True) -> list[LimitedActuator]:
     out = []
     for a, ax in architecture.realised_axes.items():
         if ax.actuator is None:
             continue
         n = ax.actuator.name
         out.append(LimitedActuator(a, states.index(f"{n}/pos"), states.index(f"{n}/rate"),
-                                   ax.actuator.position_limit, ax.actuator.rate_limit))
+                                   ax.actuator.position_limit if position_limits else None, ax.actuator.rate_limit))
     return out
 
 
@@ -138,6 +139,9 @@ class ClosedLoopSimulation:
     controller_rate : float, optional
         Hz: the sampled (Tustin) control law with a zero-order hold on its output; None: the
         continuous controller.
+    position_limits : bool
+        False ignores the actuators' position limits (rate limits only: the OLOP check isolates
+        the rate limit its criterion is about).
 
     Raises
     ------
@@ -145,7 +149,8 @@ class ClosedLoopSimulation:
         The plant side does not separate from the controller at the loop breaks.
     """
 
-    def __init__(self, architecture: "Architecture", gains, controller_rate: float | None = None):
+    def __init__(self, architecture: "Architecture", gains, controller_rate: float | None = None,
+                 position_limits: bool = True):
         self.architecture = architecture
         self.gains = np.asarray(gains, dtype=float)
         self.controller_rate = controller_rate
@@ -154,7 +159,8 @@ class ClosedLoopSimulation:
         #: Axes that take a stick (a command model reads it).
         self.stick_axes = tuple(a for a, ax in axes.items() if ax.command_model is not None)
         self.turbulence_axes = tuple(a for a, ax in axes.items() if ax.turbulence is not None)
-        self.actuators = _limited_actuators(architecture, list(self.model.states))
+        self.position_limits = position_limits
+        self.actuators = _limited_actuators(architecture, list(self.model.states), position_limits)
         if controller_rate is not None:
             self.law = architecture.control_law(self.gains, sample_rate=controller_rate)
             self.plant_side = self._plant_side()
@@ -257,7 +263,7 @@ class ClosedLoopSimulation:
         order = law.input_index(law_in + [f"y:{s}" for s in sensors])
         Ad, Bd, Cd, Dd = law.A, law.B[:, order], law.C, law.D[:, order]
         law_out = [list(law.outputs).index(f"{a}/ucmd") for a in self.architecture.realised_axes]
-        system = SaturatingSystem(ps.A, ps.B, _limited_actuators(self.architecture, list(ps.states)), h,
+        system = SaturatingSystem(ps.A, ps.B, _limited_actuators(self.architecture, list(ps.states), self.position_limits), h,
                                   sorted(set(held) | set(inject)))
         K = U.shape[0] - 1
         X = np.zeros((K + 1, ps.n_states))
@@ -319,17 +325,17 @@ class ClosedLoopSimulation:
             units[f"{a}/stick"] = "in"
             if len(ax.response) == 1 and next(iter(ax.response)) in self.model.units:
                 units[f"{a}/response"] = units[f"{a}/command_model"] = self.model.units[next(iter(ax.response))]
-        saturation, saturated = {}, {}
+        saturation, limit_modes = {}, {}
         actuators = [a for a in self.actuators if a.limited]
         for j, act in enumerate(actuators):
             m = np.abs(modes[:-1, j])
             saturation[act.name] = {"rate_s": float(np.sum(m == 1) * h), "position_s": float(np.sum(m == 2) * h)}
-            saturated[act.name] = modes[::out_sub, j] != 0
+            limit_modes[act.name] = modes[::out_sub, j]
         arch = self.architecture
         meta = {"design": arch.name, "gains": arch.gain_table.as_dict(self.gains),
                 "duration_s": float(t[-1]), "output_rate_hz": 1.0 / (h * out_sub), "internal_step_s": h,
                 "controller": ("continuous" if self.controller_rate is None else
                                f"discrete (Tustin) at {self.controller_rate:g} Hz, zero-order hold on its output"),
                 "sticks": sticks.source, "turbulence_seed": seed, "turbulence_scale": scale if turbulent else 0.0,
-                "actuator_limits": arch.actuator_limits()}
-        return SimulationResult(t[::out_sub], signals, units, saturation, saturated, meta)
+                "actuator_limits": arch.actuator_limits(), "position_limits_applied": self.position_limits}
+        return SimulationResult(t[::out_sub], signals, units, saturation, limit_modes, meta)
