@@ -1,0 +1,71 @@
+"""Benchmark: 60 s of the full-order LCTR2 design's closed loop at 100 Hz output.
+
+``designs/lctr_acah_full.yaml`` (63-state plant, cached in ``reports/.cache``), linear plant,
+continuous controller, every stick a 0.5 in step plus seed-1 CETI turbulence, actuator limits
+active. Measured side by side in one run (best of ``--repeat``, wall-clock):
+
+* ``simulate``: :meth:`ClosedLoopSimulation.run` (exact per-mode stepping at the 1 ms internal
+  step, limits checked) — the target is under 10 s on the 2-core machine;
+* ``lsim``: ``scipy.signal.lsim`` of the same closed loop and inputs on the 1 ms grid (linear,
+  no limits; the yardstick), printed as the ratio simulate / lsim;
+* ``sampled``: the same run with the controller sampled at 100 Hz (Tustin law, ZOH).
+
+Run from the repository root: ``OPENBLAS_NUM_THREADS=1 python -m tests.benchmarks.bench_simulate
+[--repeat N] [--duration S]``.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+import scipy.signal
+
+from workbench.design import load_design
+from workbench.simulation import ClosedLoopSimulation, StickTrace, turbulence_noise
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _best(fn, repeat):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return min(times), out
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--duration", type=float, default=60.0)
+    args = ap.parse_args(argv)
+    t0 = time.perf_counter()
+    design = load_design(ROOT / "designs" / "lctr_acah_full.yaml")
+    print(f"design loaded in {time.perf_counter() - t0:.1f} s")
+    arch, g = design.architecture, design.initial_gains
+    sim = ClosedLoopSimulation(arch, g)
+    sticks = StickTrace(np.array([0.0, 1.0]), {a: np.full(2, 0.5) for a in sim.stick_axes}, "0.5 in steps")
+    print(f"closed loop: {sim.model.n_states} states, {len(sim.actuators)} actuators, sticks {', '.join(sim.stick_axes)}")
+    t_sim, res = _best(lambda: sim.run(sticks, args.duration, 100.0, turbulence_seed=1), args.repeat)
+    print(f"simulate  {t_sim:7.2f} s   ({args.duration:g} s at 100 Hz; at the limits: {res.saturation})")
+    h = res.metadata["internal_step_s"]
+    t = np.arange(int(round(args.duration / h)) + 1) * h
+    u = np.zeros((t.size, sim.model.n_inputs))
+    for a in sim.stick_axes:
+        u[:, sim.model.input_index(f"{a}/stick")[0]] = 0.5
+    u[:, sim.model.input_index("turbulence")[0]] = turbulence_noise(1, h, t.size)
+    m = sim.model
+    t_lsim, _ = _best(lambda: scipy.signal.lsim((m.A, m.B, m.C, m.D), u, t), args.repeat)
+    print(f"lsim      {t_lsim:7.2f} s   (scipy.signal.lsim, same loop and grid, no limits)")
+    sampled = ClosedLoopSimulation(arch, g, controller_rate=100.0)
+    t_smp, _ = _best(lambda: sampled.run(sticks, args.duration, 100.0, turbulence_seed=1), args.repeat)
+    print(f"sampled   {t_smp:7.2f} s   (controller at 100 Hz, Tustin + ZOH)")
+    print(f"ratio simulate / lsim = {t_sim / t_lsim:.2f}; target simulate < 10 s: "
+          f"{'met' if t_sim < 10 else 'NOT met'}")
+
+
+if __name__ == "__main__":
+    main()
