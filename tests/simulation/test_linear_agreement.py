@@ -12,6 +12,8 @@ import numpy as np
 import pytest
 import scipy.signal
 
+from workbench.design import export_loops
+from workbench.lti.linear_model import LinearModel
 from workbench.simulation import ClosedLoopSimulation, StickTrace, step_input
 
 
@@ -35,19 +37,21 @@ def test_step_equals_the_command_loop(request, name, axis):
 
 
 @pytest.mark.parametrize("name", ["heave", "latdir"])
-def test_random_sticks_equal_the_closed_loop(request, name):
+def test_random_sticks_equal_the_closed_loop(request, tmp_path, name):
     """Random sticks on every axis at 50 Hz samples (linear between them): every output of the
-    closed loop (actuators, strains, plant outputs) agrees with lsim of closed_loop.npz's model
-    to 1e-8 of its peak, the internal step (1 ms) being finer than the input's samples."""
+    closed loop (actuators, strains, plant outputs) agrees with lsim of the ``closed_loop.npz``
+    that ``design loops`` writes to 1e-8 of its peak, the internal step (1 ms) being finer than
+    the input's samples."""
     design = request.getfixturevalue(name)
     arch, g = design.architecture, design.initial_gains
+    export_loops(design.path, tmp_path, gains=g)
+    cl = LinearModel.load(tmp_path / "closed_loop.npz")
     sim = ClosedLoopSimulation(arch, g)
     rng = np.random.default_rng(7)
     t_in = np.arange(0, 6.0 + 1e-9, 0.02)
     trace = StickTrace(t_in, {a: 0.05 * rng.standard_normal(t_in.size) for a in sim.stick_axes}, "random")
     res = sim.run(trace, duration=6.0, output_rate=50.0)
     assert all(v["rate_s"] == v["position_s"] == 0 for v in res.saturation.values())
-    cl = arch.closed_loop(g)
     u = np.zeros((len(res.time), cl.n_inputs))
     for a in sim.stick_axes:
         u[:, cl.input_index(f"{a}/stick")[0]] = trace.values[a]
@@ -82,3 +86,31 @@ def test_plant_side_is_plant_times_actuator(heave):
     got = ps.freqresp(w, inputs=["heave/injection"], outputs=list(arch.plant.outputs))[:, :, 0]
     want = arch.plant.freqresp(w, inputs=[ax.actuator_input])[:, :, 0] * ax.actuator.transfer(w)[:, None]
     assert np.allclose(got, want, rtol=1e-9, atol=1e-12 * np.abs(want).max())
+
+
+def test_sampled_controller_equals_the_discrete_loop(heave):
+    """With the controller at 50 Hz the samples equal python-control's discrete loop: the plant
+    side discretised with a zero-order hold (``control.c2d``), closed with the exported Tustin
+    law through ``control.interconnect``, driven by the sampled stick (``forced_response``), to
+    1e-8 of the peak (sensors read at each sample before the new command, the law's feedthrough
+    acting within the sample, as a sampled-data loop does)."""
+    import control
+
+    arch, g = heave.architecture, heave.initial_gains
+    sim = ClosedLoopSimulation(arch, g, controller_rate=50)
+    res = sim.run(step_input("heave", 0.5), duration=5.0, output_rate=50.0)
+    ps, law = sim.plant_side, sim.law
+    sensors = [s.partition(":")[2] for s in law.inputs if s.startswith("y:")]
+    assert "hdot" in sensors
+    plant = control.c2d(control.ss(ps.A, ps.B[:, ps.input_index(["heave/injection"])], ps.C[ps.output_index(sensors)],
+                                   0.0, inputs=["u"], outputs=sensors), 0.02, "zoh", name="plant")
+    assert np.allclose(ps.D[ps.output_index(sensors), :], 0.0)
+    law_sys = control.ss(law.A, law.B, law.C, law.D, dt=0.02, inputs=[s.replace(":", "_").replace("/", "_") for s in law.inputs],
+                         outputs=["u"], name="law")
+    loop = control.interconnect([plant, law_sys], connections=[["plant.u", "law.u"]] +
+                                [[f"law.y_{s}", f"plant.{s}"] for s in sensors],
+                                inplist=["law.heave_stick"], outlist=["plant.hdot"], dt=0.02)
+    t = np.arange(251) * 0.02
+    y = control.forced_response(loop, t, np.full(t.size, 0.5)).outputs
+    peak = np.max(np.abs(y))
+    assert peak > 0.1 and np.max(np.abs(res.signals["hdot"] - y)) <= 1e-8 * peak

@@ -15,8 +15,9 @@ one-sided spectral density ``G(f)``, the mean square of a record of ``T`` s has 
 is ``(2/pi) int |H|^4 dw / T``. The RMS's relative error is half the mean square's:
 ``e = sqrt((2/pi) int |H|^4 dw / T) / (2 sigma^2)``, so a record of
 ``T = (2/pi) int |H|^4 dw / (2 e sigma^2)^2`` s gives relative error ``e``
-(:func:`record_length`). For the heave design's wing-root strain (beam mode 9.7 rad/s, lightly
-damped: a narrow band), 5 % takes about 2 min and 1 % about 1 h of record.
+(:func:`record_length`). For the heave design's wing-root strain over RmsAcG1's 1-100 rad/s
+band (initial gains), a 60 s record has 5.9 % and a 600 s record 1.9 %; 5 % takes 82 s of
+record and 1 % 34 min (``simulation.json`` states the expected error of each run).
 """
 from __future__ import annotations
 
