@@ -114,3 +114,28 @@ def test_sampled_controller_equals_the_discrete_loop(heave):
     y = control.forced_response(loop, t, np.full(t.size, 0.5)).outputs
     peak = np.max(np.abs(y))
     assert peak > 0.1 and np.max(np.abs(res.signals["hdot"] - y)) <= 1e-8 * peak
+
+
+@pytest.mark.slow
+def test_full_order_design_equals_its_closed_loop():
+    """The 63-state LCTR2 ACAH design (112 closed-loop states, plant from the cache or trimmed):
+    0.2 in steps on every stick for 10 s, every output equal to lsim of its closed loop to 1e-8
+    of its peak (no limit reached)."""
+    from pathlib import Path
+
+    from workbench.design import load_design
+
+    design = load_design(Path(__file__).resolve().parents[2] / "designs" / "lctr_acah_full.yaml")
+    arch, g = design.architecture, design.initial_gains
+    sim = ClosedLoopSimulation(arch, g)
+    trace = StickTrace(np.array([0.0, 1.0]), {a: np.full(2, 0.2) for a in sim.stick_axes}, "steps")
+    res = sim.run(trace, duration=10.0, output_rate=100.0)
+    assert all(v["rate_s"] == v["position_s"] == 0 for v in res.saturation.values())
+    cl = sim.model
+    u = np.zeros((len(res.time), cl.n_inputs))
+    for a in sim.stick_axes:
+        u[:, cl.input_index(f"{a}/stick")[0]] = 0.2
+    y = _lsim(cl, u, res.time)
+    for j, out in enumerate(cl.outputs):
+        peak = np.max(np.abs(y[:, j]))
+        assert np.max(np.abs(res.signals[out] - y[:, j])) <= 1e-8 * max(peak, 1e-300), out
