@@ -240,7 +240,7 @@ def _cmd_simulate(args) -> int:
     for flag, value in (("--duration", args.duration), ("--rate", args.rate), ("--output-rate", args.output_rate)):
         if value is not None and not value > 0:
             raise WorkbenchError(f"{flag} must be positive, got {value:g}", "command line")
-    gains = list(args.compare) if args.compare else ([args.gains] if args.gains else None)
+    gains = ([args.gains] if args.gains else []) + list(args.compare or []) or None
     runs, written = simulate_design(args.design, args.out, gains=gains, input_csv=args.input, step=args.step,
                                     turbulence_seed=args.turbulence, duration=args.duration,
                                     output_rate=args.output_rate, controller_rate=args.rate)
@@ -257,7 +257,7 @@ def _cmd_simulate(args) -> int:
 def _cmd_report(args) -> int:
     from workbench.report.html import write_report
 
-    path = write_report(args.results, args.out)
+    path = write_report(args.results, args.out, simulation_dirs=args.simulation or ())
     print(path)
     return 0
 
@@ -487,7 +487,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--gains", metavar="result.json", default=None,
                    help="the gains of this result file (default: the design's initial gains)")
     p.add_argument("--compare", nargs="+", metavar="result.json", default=None,
-                   help="replay the same sticks and turbulence through each of these gain sets (one folder each)")
+                   help="replay the same sticks and turbulence through each of these gain sets, after the "
+                        "--gains set if given (one folder each)")
     inputs = p.add_mutually_exclusive_group()
     inputs.add_argument("--input", metavar="STICK.csv", default=None,
                         help="stick trace: time [s] then one column per stick [in], named by axis or stick")
@@ -510,6 +511,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="folder(s) holding a result.json; several are compared in one report")
     p.add_argument("--out", metavar="FILE", default=None,
                    help="the HTML file (default: RESULT_DIR/report.html, or comparison.html for several)")
+    p.add_argument("--simulation", nargs="+", metavar="SIM_DIR", default=None,
+                   help="add a simulation section from folders `design simulate` wrote")
     p.set_defaults(func=_cmd_report)
 
     p = sub.add_parser("dmo", help="design margin optimisation (Sec. 6.2.3): tighten the dmo: specs step "

@@ -29,6 +29,7 @@ from workbench.config import atomic_write, check_writable
 from workbench.errors import WorkbenchError
 from workbench.report import plots as P
 from workbench.report.dmo_figures import dmo_figures, dmo_moving_gains
+from workbench.report.simulation_section import simulation_section
 from workbench.report.spec_windows import spec_window
 from workbench.report.data import RMS_RANGE, DesignView, axis_rule_units, collect
 
@@ -144,6 +145,7 @@ structural-range margins: 8 dB / 60°; “–” where the loop has no crossing 
 <h2 id="strain">Strain response to turbulence</h2>
 {% for f in strain_figures %}{{ f|safe }}{% endfor %}
 {% endif %}
+{{ simulation|safe }}
 
 {% for d in designs %}{% if d.dmo %}
 <h2 id="dmo-{{ loop.index }}">Design margin optimisation: {{ d.label }} ({{ d.dmo.spec_keys }})</h2>
@@ -452,8 +454,9 @@ def _unique_labels(views) -> None:
             v.label = f"{v.label} ({v.plant})"
 
 
-def render(views: list[DesignView], started: float | None = None) -> str:
-    """The HTML page of one or several collected designs (see module docstring)."""
+def render(views: list[DesignView], started: float | None = None, simulation: str = "") -> str:
+    """The HTML page of one or several collected designs (see module docstring); ``simulation``
+    is the simulation section's HTML (:func:`workbench.report.simulation_section.simulation_section`)."""
     import jinja2
 
     import workbench
@@ -519,16 +522,19 @@ def render(views: list[DesignView], started: float | None = None) -> str:
            ("windows", "Spec windows")] + [(f"axis-{a['name']}", a["name"]) for a in axes]
     if strain_figures:
         toc.append(("strain", "Strain"))
+    if simulation:
+        toc.append(("simulation", "Simulation"))
     env = jinja2.Environment(autoescape=True, undefined=jinja2.StrictUndefined)
     page = env.from_string(_TEMPLATE).render(
         title=title, toc=toc, notes=notes, designs=designs, stage_figure=_stage_figure(views, colors),
         key_table=_key_table(views), spec_groups=_spec_groups(views), axes=axes,
-        strain_figures=strain_figures, level_colors=P.LEVEL_COLORS, version=workbench.__version__,
+        strain_figures=strain_figures, simulation=simulation, level_colors=P.LEVEL_COLORS, version=workbench.__version__,
         elapsed=f"{time.perf_counter() - started:.1f}")
     return page
 
 
-def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = None) -> Path:
+def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = None,
+                 simulation_dirs: Sequence[str | Path] = ()) -> Path:
     """Render the HTML report of one result directory, or the comparison of several.
 
     Parameters
@@ -539,6 +545,9 @@ def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = Non
     out : path-like, optional
         Output file. Default ``<first dir>/report.html`` for one directory and
         ``<first dir>/comparison.html`` for several.
+    simulation_dirs : sequence of path-like
+        Folders ``design simulate`` wrote: adds the simulation section
+        (:mod:`workbench.report.simulation_section`).
 
     Returns
     -------
@@ -563,5 +572,5 @@ def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = Non
         out = base / ("report.html" if len(dirs) == 1 else "comparison.html")
     check_writable(out)  # before the figures are rendered (seconds)
     views = [collect(d) for d in dirs]
-    page = render(views, started)
+    page = render(views, started, simulation_section(simulation_dirs))
     return atomic_write(out, page)

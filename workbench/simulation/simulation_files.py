@@ -3,13 +3,16 @@
 :func:`simulate_design` loads the design, flies it at each gain set with the same sticks and the
 same turbulence (a replay, as Figs 7.3-7.4 compare designs), and writes, atomically, per run:
 
-* ``simulation.csv``: ``time`` then every signal of :class:`SimulationResult` (header row of
-  names, a second row of units, then one row per output sample);
+* ``simulation.csv``: ``time``, every signal of :class:`SimulationResult`, then per limited
+  actuator ``limit:<axis>`` (0 linear, +-1 at the rate limit, +-2 at the position limit); a
+  header row of names, a second row of units, then one row per output sample
+  (:func:`read_simulation` reads it back);
 * ``simulation.json``: the grid, inputs, gains; RMS and peak of every signal; the time each
   actuator spent at its rate and position limits; each stick's pilot cut-off frequency
   (:func:`~workbench.simulation.spectra.pilot_cutoff`) and each strain's RMS over the band its
-  RmsAcG1 spec integrates (default 1-100 rad/s) next to that spec's frequency-domain value and
-  the record's expected statistical error (:mod:`workbench.simulation.turbulence`).
+  RmsAcG1 spec integrates (default 1-100 rad/s); in a turbulence-only record (every stick at zero)
+  also that spec's frequency-domain value and the record's expected statistical error
+  (:mod:`workbench.simulation.turbulence`).
 
 One gain set writes into ``out_dir``; several (``--compare``) write one folder per set, named
 after its result folder or file, and ``comparison.json`` with every run's strain band RMS.
@@ -33,7 +36,12 @@ from workbench.simulation.spectra import CUTOFF_UPPER_FREQUENCY, autospectrum, b
 from workbench.simulation.stick_inputs import StickTrace, read_stick_csv, step_input
 from workbench.simulation.turbulence import rms_relative_error
 
-__all__ = ["simulate_design", "write_simulation", "csv_text", "strain_bands", "spectra_summary", "run_labels"]
+__all__ = ["simulate_design", "write_simulation", "read_simulation", "csv_text", "strain_bands", "spectra_summary",
+           "run_labels", "LIMIT_COLUMN"]
+
+
+#: Column prefix of an actuator's limit mode in ``simulation.csv``.
+LIMIT_COLUMN = "limit:"
 
 
 def csv_text(result: SimulationResult) -> str:
@@ -41,9 +49,10 @@ def csv_text(result: SimulationResult) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     names = list(result.signals)
-    w.writerow(["time", *names])
-    w.writerow(["s", *[result.units.get(n, "") for n in names]])
-    data = np.column_stack([result.time, *result.signals.values()])
+    limits = list(result.limit_modes)
+    w.writerow(["time", *names, *[f"{LIMIT_COLUMN}{a}" for a in limits]])
+    w.writerow(["s", *[result.units.get(n, "") for n in names], *["mode" for _ in limits]])
+    data = np.column_stack([result.time, *result.signals.values(), *result.limit_modes.values()])
     for row in data:
         w.writerow([f"{v:.10g}" for v in row])
     return buf.getvalue()
@@ -80,6 +89,7 @@ def spectra_summary(result: SimulationResult, design, turbulent: bool) -> dict:
             w, G = autospectrum(x, rate)
             sticks[name] = {"pilot_cutoff_rad_s": pilot_cutoff(w, G),
                             "upper_integration_rad_s": CUTOFF_UPPER_FREQUENCY}
+    flown = any(np.any(x != 0) for n, x in result.signals.items() if n.endswith("/stick"))
     strains = {}
     spec = _rms_spec_values(design, np.array([result.metadata["gains"][n] for n in design.gain_names]))
     for s, (lo, hi) in strain_bands(design).items():
@@ -87,7 +97,9 @@ def spectra_summary(result: SimulationResult, design, turbulent: bool) -> dict:
         if key not in result.signals or hi >= math.pi * rate:
             continue
         entry = {"band_rad_s": [lo, hi], "band_rms": band_rms(result.signals[key], rate, (lo, hi))}
-        if turbulent:
+        if turbulent and flown:
+            entry["note"] = "no RmsAcG1 comparison: the record includes stick inputs"
+        elif turbulent:
             scale = result.metadata["turbulence_scale"]
             entry["rms_spec_value"] = spec[s]["rms"] * scale
             entry["expected_relative_error"] = rms_relative_error(spec[s]["w"], spec[s]["H"],
@@ -103,6 +115,39 @@ def write_simulation(result: SimulationResult, out_dir, extra: dict | None = Non
     doc = {"format": "workbench-simulation", "format_version": 1, **result.summary(), **(extra or {})}
     return [atomic_write(out_dir / "simulation.csv", csv_text(result)),
             atomic_write(out_dir / "simulation.json", json.dumps(doc, indent=2, default=_plain) + "\n")]
+
+
+def read_simulation(directory) -> tuple[SimulationResult, dict]:
+    """A record written by :func:`write_simulation`, and its ``simulation.json``.
+
+    Raises
+    ------
+    ConfigError
+        No ``simulation.csv``/``simulation.json`` there, or not one this module wrote.
+    """
+    directory = Path(directory)
+    try:
+        doc = json.loads((directory / "simulation.json").read_text(encoding="utf-8"))
+        rows = list(csv.reader(io.StringIO((directory / "simulation.csv").read_text(encoding="utf-8"))))
+    except (OSError, ValueError) as exc:
+        raise ConfigError(f"not a simulation folder (design simulate --out DIR writes one): {exc}",
+                          str(directory)) from None
+    if not isinstance(doc, dict) or doc.get("format") != "workbench-simulation" or len(rows) < 4 \
+            or rows[0][:1] != ["time"]:
+        raise ConfigError("not a simulation folder (design simulate --out DIR writes one)", str(directory))
+    names, units = rows[0], rows[1]
+    try:
+        data = np.array(rows[2:], dtype=float)
+    except ValueError:
+        raise ConfigError("simulation.csv holds a cell that is not a number", str(directory)) from None
+    signals = {n: data[:, j] for j, n in enumerate(names) if j and not n.startswith(LIMIT_COLUMN)}
+    modes = {n[len(LIMIT_COLUMN):]: data[:, j].astype(np.int8) for j, n in enumerate(names)
+             if n.startswith(LIMIT_COLUMN)}
+    meta = {k: doc[k] for k in ("design", "gains", "duration_s", "output_rate_hz", "controller", "sticks",
+                                "turbulence_seed", "turbulence_scale") if k in doc}
+    result = SimulationResult(data[:, 0], signals, {n: u for n, u in zip(names, units) if u and n != "time"},
+                              doc.get("saturation", {}), modes, meta)
+    return result, doc
 
 
 def _plain(obj):
