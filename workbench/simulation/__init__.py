@@ -12,14 +12,21 @@ imported by ``report`` and ``cli`` only. Public:
   (:mod:`.stick_inputs`);
 * :func:`turbulence_noise`, :func:`rms_relative_error`, :func:`record_length`
   (:mod:`.turbulence`);
-* :func:`autospectrum`, :func:`band_rms`, :func:`pilot_cutoff` (:mod:`.spectra`).
+* :func:`autospectrum`, :func:`band_rms`, :func:`pilot_cutoff` (:mod:`.spectra`);
+* :func:`saturates_at`, :func:`saturation_onset` (:mod:`.olop_onset`): the rate-limit onset
+  frequency in time, the counterpart of OlpOpG1;
+* :func:`simulate_design`, :func:`read_simulation` (:mod:`.simulation_files`): ``design
+  simulate`` and its records.
 """
 from workbench.simulation.closed_loop_simulation import ClosedLoopSimulation, SimulationResult
+from workbench.simulation.olop_onset import saturates_at, saturation_onset
 from workbench.simulation.saturating_system import LimitedActuator, SaturatingSystem
+from workbench.simulation.simulation_files import read_simulation, simulate_design
 from workbench.simulation.spectra import autospectrum, band_rms, pilot_cutoff
 from workbench.simulation.stick_inputs import StickTrace, read_stick_csv, sine_input, step_input
 from workbench.simulation.turbulence import record_length, rms_relative_error, turbulence_noise
 
 __all__ = ["ClosedLoopSimulation", "SimulationResult", "LimitedActuator", "SaturatingSystem", "autospectrum",
            "band_rms", "pilot_cutoff", "StickTrace", "read_stick_csv", "sine_input", "step_input", "record_length",
-           "rms_relative_error", "turbulence_noise"]
+           "rms_relative_error", "turbulence_noise", "saturates_at", "saturation_onset", "read_simulation",
+           "simulate_design"]
