@@ -391,6 +391,15 @@ class ActuatorLoop:
         return self.closed_output(o_v, o_y, self.grid.direct(o, i), y, z, gradient)
 
 
+def _distinct(indices: np.ndarray):
+    """``np.unique(indices, return_inverse=True)``, without the sort when all are equal (a batch of
+    one path's points)."""
+    indices = np.asarray(indices)
+    if indices.size and np.all(indices == indices[0]):
+        return indices[:1], np.zeros(indices.size, dtype=int)
+    return np.unique(indices, return_inverse=True)
+
+
 class PointResponses:
     """The loop blocks and one path's controller rows and columns at frequency points, each
     point with its own path: the batch of refinement points of many specs (duck type of
@@ -423,36 +432,54 @@ class PointResponses:
                  derivative: bool = False):
         n_e, n_v, n_o, n_z = sizes
         self.w, self.graph, self.derivative = w, graph, derivative
-        out_set, out_at = np.unique(outputs, return_inverse=True)
-        in_set, in_at = np.unique(inputs, return_inverse=True)
-        n_loop_rows = controller.n_outputs - n_o                       # z, u
-        n_loop_cols = controller.n_inputs - n_e                        # v, y
-        rows = np.concatenate([np.arange(n_o, controller.n_outputs), out_set])
-        cols = np.concatenate([np.arange(n_e, controller.n_inputs), in_set])
-        k = np.arange(len(w))
-        out_rows = n_loop_rows + out_at
-        in_cols = n_loop_cols + in_at
+        outputs, inputs = np.asarray(outputs), np.asarray(inputs)
+        nw = len(w)
+        loop_rows = np.arange(n_o, controller.n_outputs)              # z, u
+        loop_cols = np.arange(n_e, controller.n_inputs)               # v, y
+        n_loop_rows, n_loop_cols = len(loop_rows), len(loop_cols)
 
-        def split(block):
+        def evaluate(points, rows, cols):
+            got = controller.freqresp(w[points], output_index=rows, input_index=cols, derivative=derivative)
+            return got if derivative else (got, None)
+
+        # the loop blocks at every point; then each output's row only at its own points and each
+        # input's column only at its own (a dense union of all rows and columns at every point
+        # would be mostly never-read entries)
+        every = np.arange(nw)
+        parts = [evaluate(every, loop_rows, loop_cols)]
+        shapes = {"o_v": (nw, n_v), "o_y": (nw, n_loop_cols - n_v), "direct": (nw,),
+                  "z_e": (nw, n_z, 1), "u_e": (nw, n_loop_rows - n_z, 1)}
+        fields = [{name: np.zeros(shape, dtype=complex) for name, shape in shapes.items()}
+                  for _ in range(2 if derivative else 1)]
+        for o in _distinct(outputs)[0]:
+            points = np.flatnonzero(outputs == o)
+            ins, at = _distinct(inputs[points])
+            rows_o = evaluate(points, [o], np.concatenate([loop_cols, ins]))
+            for target, block in zip(fields, rows_o):
+                target["o_v"][points] = block[:, 0, :n_v]
+                target["o_y"][points] = block[:, 0, n_v:n_loop_cols]
+                target["direct"][points] = block[np.arange(len(points)), 0, n_loop_cols + at]
+        for i in _distinct(inputs)[0]:
+            points = np.flatnonzero(inputs == i)
+            for target, block in zip(fields, evaluate(points, loop_rows, [i])):
+                target["z_e"][points] = block[:, :n_z]
+                target["u_e"][points] = block[:, n_z:]
+
+        def loop_blocks(block):
             # views, not copies: the batched products take strided operands as fast
             z_v = block[:, :n_z, :n_v]
-            return {"z_v": z_v, "z_y": block[:, :n_z, n_v:n_loop_cols],
-                    "u_v": block[:, n_z:n_loop_rows, :n_v], "u_y": block[:, n_z:n_loop_rows, n_v:n_loop_cols],
-                    "zv": z_v[:, graph.rows][:, :, graph.cols],
-                    "o_v": block[k, out_rows, :n_v], "o_y": block[k, out_rows, n_v:n_loop_cols],
-                    "direct": block[k, out_rows, in_cols], "z_e": block[k, :n_z, in_cols][:, :, None],
-                    "u_e": block[k, n_z:n_loop_rows, in_cols][:, :, None]}
+            return {"z_v": z_v, "z_y": block[:, :n_z, n_v:], "u_v": block[:, n_z:, :n_v],
+                    "u_y": block[:, n_z:, n_v:], "zv": z_v[:, graph.rows][:, :, graph.cols]}
 
+        block, d_block = parts[0]
+        for name, value in {**loop_blocks(block), **fields[0]}.items():
+            setattr(self, name, value)
         if derivative:
-            block, d_block = controller.freqresp(w, output_index=rows, input_index=cols, derivative=True)
             self.plant, self.d_plant = plant.freqresp(w, derivative=True)
-            for name, value in split(d_block).items():
+            for name, value in {**loop_blocks(d_block), **fields[1]}.items():
                 setattr(self, "d_" + name, value)
         else:
-            block = controller.freqresp(w, output_index=rows, input_index=cols)
             self.plant = plant.freqresp(w)
-        for name, value in split(block).items():
-            setattr(self, name, value)
 
 
 __all__ = ["ActuatorLoop", "GainGraph", "GridResponses", "PointResponses", "gain_graph_depth", "transfer_pattern"]

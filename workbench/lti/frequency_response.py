@@ -188,31 +188,34 @@ class FrequencyResponder:
         # zero-filled (calloc: untouched pages cost nothing), then the modal entries and the few
         # non-zero feedthroughs written once each: a controller's blocks are mostly zeros
         shape = (len(w),) + D.shape
-        out = np.zeros(shape, dtype=complex)
-        d_out = np.zeros(shape, dtype=complex) if derivative else None
         d_flat = D.reshape(-1)
         written = None
-        if len(self._lam):
+        if len(self._lam) and reached_R is not None:
+            # built entry-major, (entries, nw): writing the reached entries is then a copy of
+            # whole contiguous rows, where the frequency-major scatter costs ~100 ns an element
+            reached, R = reached_R
+            inv_t = 1.0 / (s[None, :] - self._lam[:, None])                  # (n, nw)
+            flat_t = np.zeros((d_flat.size, len(w)), dtype=complex)
+            flat_t[reached] = R.T @ inv_t + d_flat[reached, None]
+            out = flat_t.T.reshape(shape)
+            d_out = None
+            if derivative:
+                # d/dw 1/(jw - lambda) = -j / (jw - lambda)^2
+                d_flat_t = np.zeros((d_flat.size, len(w)), dtype=complex)
+                d_flat_t[reached] = R.T @ (-1j * inv_t * inv_t)
+                d_out = d_flat_t.T.reshape(shape)
+            written = reached
+        else:
+            out = np.zeros(shape, dtype=complex)
+            d_out = np.zeros(shape, dtype=complex) if derivative else None
+        if len(self._lam) and reached_R is None:
+            # (nw, p, n) @ (n, m): one batched matrix product over all frequencies
             inv = 1.0 / (s[:, None] - self._lam[None, :])
-            # d/dw 1/(jw - lambda) = -j / (jw - lambda)^2
-            d_inv = -1j * inv * inv if derivative else None
-            if reached_R is not None:
-                reached, R = reached_R
-                in_order = reached.size == d_flat.size and np.array_equal(reached, np.arange(reached.size))
-                where = slice(None) if in_order else reached
-                out.reshape(len(w), -1)[:, where] = inv @ R + d_flat[reached]
-                if derivative:
-                    d_out.reshape(len(w), -1)[:, where] = d_inv @ R
-                written = reached
-            else:
-                # (nw, p, n) @ (n, m): one batched matrix product over all frequencies
-                CV, ViB = self._CV[rows], self._ViB[:, cols]
-                out += (CV[None, :, :] * inv[:, None, :]) @ ViB
-                if derivative:
-                    d_out += (CV[None, :, :] * d_inv[:, None, :]) @ ViB
-        feedthrough = np.flatnonzero(d_flat)
-        if written is not None and feedthrough.size:
-            feedthrough = feedthrough[~np.isin(feedthrough, written)]
+            CV, ViB = self._CV[rows], self._ViB[:, cols]
+            out += (CV[None, :, :] * inv[:, None, :]) @ ViB
+            if derivative:
+                d_out += (CV[None, :, :] * (-1j * inv * inv)[:, None, :]) @ ViB
+        feedthrough = self._feedthrough_outside(d_flat, written, rows, cols)
         if feedthrough.size:
             out.reshape(len(w), -1)[:, feedthrough] += d_flat[feedthrough]
         for (T, ZhB, CZ, _, _), at_rows, at_cols in parts:
@@ -224,6 +227,18 @@ class FrequencyResponder:
                 else:
                     out[:, at_rows[:, None], at_cols] += part
         return (out, d_out) if derivative else out
+
+    def _feedthrough_outside(self, d_flat, written, rows, cols):
+        """Flat indices of the non-zero feedthroughs the modal table did not write (cached per
+        block)."""
+        key = ("feedthrough", rows.tobytes(), cols.tobytes())
+        hit = self._block_plans.get(key)
+        if hit is None:
+            hit = np.flatnonzero(d_flat)
+            if written is not None and hit.size:
+                hit = hit[~np.isin(hit, written)]
+            self._block_plans[key] = hit
+        return hit
 
     def _block_plan(self, rows, cols):
         """What the block ``rows x cols`` needs, cached per block: the residue table restricted
@@ -250,7 +265,7 @@ class FrequencyResponder:
                 restricted = (T, np.ascontiguousarray(ZhB[:, c_in]), np.ascontiguousarray(CZ[r_in]), None, None)
                 parts.append((restricted, row_at[part_rows[r_in]], col_at[part_cols[c_in]]))
             hit = (table, parts)
-            if len(self._block_plans) > 64:
+            if len(self._block_plans) > 256:
                 self._block_plans.clear()
             self._block_plans[key] = hit
         return hit
