@@ -29,7 +29,8 @@ from workbench.config import atomic_write, check_writable
 from workbench.errors import WorkbenchError
 from workbench.report import plots as P
 from workbench.report.dmo_figures import dmo_figures, dmo_moving_gains
-from workbench.report.spec_windows import spec_window
+from workbench.report.figure_jobs import FigureJob, FigureRenderer, JobFailure
+from workbench.report.spec_windows import draw_window, window_plan
 from workbench.report.data import RMS_RANGE, DesignView, axis_rule_units, collect
 
 SPEC_TYPE_ORDER = ("hard", "soft", "summed", "check")
@@ -185,14 +186,48 @@ def _fmt_raw(raw) -> str:
     return _fmt(raw, 4)
 
 
-def _figure(fig, kind: str, caption: str, axis: str = "", labels: Sequence[str] = ()) -> str:
-    """A figure as ``<figure class="plot">`` with data attributes naming what it shows (the
-    designs overlaid, for the comparison check)."""
-    body = P.to_html(fig, max_svg_bytes=MAX_SVG_BYTES, alt=caption)
+def _figure(body: str, kind: str, caption: str, axis: str = "", labels: Sequence[str] = ()) -> str:
+    """A figure's inline SVG or PNG as ``<figure class="plot">`` with data attributes naming what
+    it shows (the designs overlaid, for the comparison check)."""
     attrs = f'data-kind="{_html.escape(kind)}" data-axis="{_html.escape(axis)}"'
     if labels:
         attrs += f' data-designs="{_html.escape("|".join(labels))}"'
     return (f'<figure class="plot" {attrs}>{body}<figcaption>{_html.escape(caption)}</figcaption></figure>')
+
+
+class _Slot:
+    """A figure of the page, filled in once its job has been rendered (jinja2 inserts it through
+    ``__html__``); the DMO slot holds all of a design's DMO figures."""
+
+    def __init__(self, kind: str, caption: str, axis: str, labels: Sequence[str]):
+        self.kind, self.caption, self.axis, self.labels = kind, caption, axis, list(labels)
+        self.body = None
+
+    def __html__(self) -> str:
+        if isinstance(self.body, list):
+            return "".join(_figure(b, self.kind, title, self.axis, self.labels) for title, b in self.body)
+        return _figure(self.body, self.kind, self.caption, self.axis, self.labels)
+
+
+class _PageFigures:
+    """The page's figure jobs in page order; their SVG ids are salted by that order, so the page
+    is the same bytes however (and in whichever process) the figures are drawn."""
+
+    def __init__(self):
+        self.jobs: list[FigureJob] = []
+        self.slots: list[_Slot] = []
+
+    def add(self, draw, *args, kind: str, caption: str, axis: str = "", labels: Sequence[str] = (),
+            error=None, **kwargs) -> _Slot:
+        self.jobs.append(FigureJob(draw, args, kwargs, f"fig{len(self.jobs)}", caption, MAX_SVG_BYTES, error))
+        self.slots.append(_Slot(kind, caption, axis, labels))
+        return self.slots[-1]
+
+    def fill(self, renderer: FigureRenderer) -> None:
+        for slot, body in zip(self.slots, renderer.render(self.jobs)):
+            if isinstance(body, JobFailure):
+                raise WorkbenchError(f"{body.context}: {body.message}", body.location)
+            slot.body = body
 
 
 def _curves(views, colors, kind, axis, linestyle="-", suffix="", scales=None):
@@ -217,7 +252,7 @@ def _same_response(a: "P.Curve", b: "P.Curve") -> bool:
     return common.size > 10 and bool(np.allclose(a.value[ia], b.value[ib], rtol=1e-9, atol=0.0))
 
 
-def _axis_figures(views, colors, axis) -> list[str]:
+def _axis_figures(page: _PageFigures, views, colors, axis) -> list[_Slot]:
     figs = []
     present = [v for v in views if axis in v.axes]
     col = [colors[i] for i, v in enumerate(views) if axis in v.axes]
@@ -233,18 +268,19 @@ def _axis_figures(views, colors, axis) -> list[str]:
         if a is not None and b is not None and np.max(np.abs(a - b)) > 1e-9 * np.max(np.abs(a)):
             nostruct.append(P.Curve(v.label + " (structural feedback cut)", v.w, b, c, ":"))
     if broken:
-        figs.append(_figure(P.bode(broken + nostruct, f"{axis}: broken-loop response (loop broken at the actuator)",
-                                   w_range=(0.1, 100.0)),
-                            "bode", f"{axis}: broken-loop Bode, crossovers (circles) and margins (bars) marked",
-                            axis, labels))
+        figs.append(page.add(P.bode, broken + nostruct, f"{axis}: broken-loop response (loop broken at the actuator)",
+                             w_range=(0.1, 100.0), kind="bode",
+                             caption=f"{axis}: broken-loop Bode, crossovers (circles) and margins (bars) marked",
+                             axis=axis, labels=labels))
         rng = present[0].ranges[axis]
         for name, w_range, zone, extra in (
                 ("rigid-body range", rng.low, rng.low_zone, []),
                 ("structural range", rng.structural, rng.structural_zone, [rng.low_zone])):
             zones = [P.ExclusionZone(zone[0], zone[1], zone[2], f"exclusion zone {zone[0]:g} dB / {zone[1]:g}°")]
-            figs.append(_figure(P.nichols(broken + nostruct, zones, w_range, f"{axis}: Nichols, {name}"),
-                                "nichols", f"{axis}: Nichols chart, {name} {w_range[0]:g}–{w_range[1]:g} rad/s, "
-                                f"{zone[2]} exclusion zone {zone[0]:g} dB / {zone[1]:g}°", axis, labels))
+            figs.append(page.add(P.nichols, broken + nostruct, zones, w_range, f"{axis}: Nichols, {name}",
+                                 kind="nichols", caption=f"{axis}: Nichols chart, {name} {w_range[0]:g}–"
+                                 f"{w_range[1]:g} rad/s, {zone[2]} exclusion zone {zone[0]:g} dB / {zone[1]:g}°",
+                                 axis=axis, labels=labels))
     # each design in its own plant's units (DesignView.units; the axis-name rule for a view
     # made without them), so the figures overlay values already scaled
     units = [v.units.get(axis) or axis_rule_units(axis) for v in present]
@@ -256,10 +292,10 @@ def _axis_figures(views, colors, axis) -> list[str]:
         same = len(models) > 0 and all(_same_response(m, models[0]) for m in models)
         if same:
             models = [P.Curve("Command model", models[0].w, models[0].value, "black", "--")]
-        figs.append(_figure(P.command_response(command, models, f"{axis}: closed-loop response to stick",
-                                               magnitude_unit=unit, scale=1.0, w_range=(0.1, 100.0)),
-                            "command", f"{axis}: closed-loop response against the command model (with its "
-                            "equivalent delay)", axis, labels))
+        figs.append(page.add(P.command_response, command, models, f"{axis}: closed-loop response to stick",
+                             magnitude_unit=unit, scale=1.0, w_range=(0.1, 100.0), kind="command",
+                             caption=f"{axis}: closed-loop response against the command model (with its "
+                             "equivalent delay)", axis=axis, labels=labels))
     traces, cmds = [], []
     for v, c, u in zip(present, col, units):
         st = v.steps.get(axis)
@@ -274,14 +310,15 @@ def _axis_figures(views, colors, axis) -> list[str]:
             cmds = [P.TimeTrace("Command model", cmds[0].t, cmds[0].y, "black", "--")]
         step = _joined(u.input for u in units)
         ylabel = f"Response to a 1-{step} step ({_joined(u.response for u in units)})"
-        figs.append(_figure(P.step_responses(traces, cmds, f"{axis}: response to a 1-{step} stick step", ylabel),
-                            "step", f"{axis}: closed-loop step response with the command model", axis, labels))
+        figs.append(page.add(P.step_responses, traces, cmds, f"{axis}: response to a 1-{step} stick step", ylabel,
+                             kind="step", caption=f"{axis}: closed-loop step response with the command model",
+                             axis=axis, labels=labels))
     dist = _curves(present, col, "disturbance", axis)
     if dist:
-        figs.append(_figure(P.disturbance_responses(dist, f"{axis}: output disturbance response",
-                                                    w_range=(0.01, 100.0)),
-                            "disturbance", f"{axis}: disturbance response (DRB circles at -3 dB, DRP triangles)",
-                            axis, labels))
+        figs.append(page.add(P.disturbance_responses, dist, f"{axis}: output disturbance response",
+                             w_range=(0.01, 100.0), kind="disturbance",
+                             caption=f"{axis}: disturbance response (DRB circles at -3 dB, DRP triangles)",
+                             axis=axis, labels=labels))
     return figs
 
 
@@ -351,37 +388,44 @@ def _spec_groups(views) -> list[dict]:
     return groups
 
 
-def _spec_windows(view) -> list[str]:
-    return [_figure(spec_window(key, spec, res), "spec", f"{key}: Level {getattr(res, 'level', '?')}")
+def _spec_windows(page: _PageFigures, view) -> list[_Slot]:
+    return [page.add(draw_window, window_plan(key, spec, res), kind="spec",
+                     caption=f"{key}: Level {getattr(res, 'level', '?')}")
             for key, spec, res in view.spec_windows]
 
 
-def _stage_figure(views, colors) -> str:
-    fig, ax = P.new_figure((6.4, 2.8))
+def _stage_figure(page: _PageFigures, views, colors) -> _Slot:
     markers = {"hard": "o", "soft": "s", "summed": "^"}
-    any_line = False
+    series = []
     for v, c in zip(views, colors):
         start = 0
         for st in v.result.get("stages", []):
             hist = [np.nan if x is None else float(x) for x in st.get("worst_history", [])]
             if not hist:
                 continue
-            it = np.arange(start, start + len(hist))
-            ax.plot(it, hist, marker=markers.get(st.get("stage"), "."), markersize=3, color=c,
-                    label=f"{v.label}: {st.get('stage')}")
+            series.append((np.arange(start, start + len(hist)), hist, markers.get(st.get("stage"), "."), c,
+                           f"{v.label}: {st.get('stage')}"))
             start += len(hist)
-            any_line = True
+    return page.add(_draw_stage_history, series, kind="stages",
+                    caption="Worst normalized value of the current stage per iteration (Level 1 is ≤ 0)",
+                    labels=[v.label for v in views])
+
+
+def _draw_stage_history(series):
+    """The optimisation history: ``(iterations, worst values, marker, colour, label)`` per stage."""
+    fig, ax = P.new_figure((6.4, 2.8))
+    for it, hist, marker, color, label in series:
+        ax.plot(it, hist, marker=marker, markersize=3, color=color, label=label)
     ax.axhline(0.0, color="0.3", linewidth=0.8)
     ax.set_xlabel("Iteration (all stages in order) (-)")
     ax.set_ylabel("Worst value of the stage (normalized, -)")
     ax.set_title("Optimisation history: worst value per iteration")
-    if any_line:
+    if series:
         ax.legend(loc="best", fontsize=6)
-    return _figure(fig, "stages", "Worst normalized value of the current stage per iteration (Level 1 is ≤ 0)",
-                   labels=[v.label for v in views])
+    return fig
 
 
-def _dmo_section(view) -> dict | None:
+def _dmo_section(page: _PageFigures, view) -> dict | None:
     """The DMO section of one design (None without ``dmo.csv``): figures and a table titled by
     the DMO's own specs (key, description, units) and the gains that moved, and whether its
     best step is Pareto-optimal (the DMO reached its own end) or only the best so far."""
@@ -390,12 +434,9 @@ def _dmo_section(view) -> dict | None:
     df = view.dmo
     if df is None:
         return None
-    try:
-        figures = [_figure(f, "dmo", title, labels=[view.label])
-                   for title, f in dmo_figures(df, spec_labels=view.dmo_spec_labels,
-                                                 structural_gains=view.dmo_structural_gains)]
-    except ValueError as exc:
-        raise WorkbenchError(f"DMO table: {exc}", str(view.directory / "dmo.csv")) from None
+    figures = [page.add(dmo_figures, df, spec_labels=view.dmo_spec_labels,
+                        structural_gains=view.dmo_structural_gains, kind="dmo", caption="", labels=[view.label],
+                        error=("DMO table", str(view.directory / "dmo.csv")))]
     df = df.sort_values("step").reset_index(drop=True)
     labels = view.dmo_spec_labels
     keys = [str(c).split(":", 1)[1] for c in df.columns if str(c).startswith("required:")]
@@ -452,8 +493,17 @@ def _unique_labels(views) -> None:
             v.label = f"{v.label} ({v.plant})"
 
 
-def render(views: list[DesignView], started: float | None = None) -> str:
-    """The HTML page of one or several collected designs (see module docstring)."""
+def render(views: list[DesignView], started: float | None = None, renderer: FigureRenderer | None = None) -> str:
+    """The HTML page of one or several collected designs (see module docstring).
+
+    Parameters
+    ----------
+    views : list of DesignView
+    started : float, optional
+        ``time.perf_counter()`` when the report was started (for the page's footer).
+    renderer : FigureRenderer, optional
+        Draws the figures (default: in this process only).
+    """
     import jinja2
 
     import workbench
@@ -461,6 +511,7 @@ def render(views: list[DesignView], started: float | None = None) -> str:
     started = time.perf_counter() if started is None else started
     _unique_labels(views)
     colors = [P.design_color(i) for i in range(len(views))]
+    page = _PageFigures()
     notes = []
     plants = {v.plant for v in views}
     if len(plants) > 1:
@@ -496,12 +547,12 @@ def render(views: list[DesignView], started: float | None = None) -> str:
             "stages": stages, "timings": [(k, _fmt(x)) for k, x in (r.get("timings") or {}).items()],
             "versions": list((r.get("versions") or {}).items()),
             "architecture": v.architecture_text, "design_file": r.get("design", {}).get("file", ""),
-            "windows": _spec_windows(v), "dmo": _dmo_section(v)})
+            "windows": _spec_windows(page, v), "dmo": _dmo_section(page, v)})
     axes = []
     for v in views:
         for a in v.axes:
             if a not in [x["name"] for x in axes]:
-                axes.append({"name": a, "figures": _axis_figures(views, colors, a)})
+                axes.append({"name": a, "figures": _axis_figures(page, views, colors, a)})
     strain_figures = []
     strains = []
     for v in views:
@@ -509,26 +560,32 @@ def render(views: list[DesignView], started: float | None = None) -> str:
     for s in strains:
         curves = _curves(views, colors, "turbulence_strain", s)
         labels = [c.label for c in curves]
-        strain_figures.append(_figure(P.strain_responses(curves, f"Turbulence → {s}", unit="strain per unit noise",
-                                                         w_range=(0.1, 100.0), rms_range=RMS_RANGE),
-                                      "strain", f"CETI turbulence → {s} (RMS over {RMS_RANGE[0]:g}–{RMS_RANGE[1]:g} "
-                                      "rad/s in the legend; shaded: integration range)", s, labels))
+        strain_figures.append(page.add(P.strain_responses, curves, f"Turbulence → {s}", unit="strain per unit noise",
+                                       w_range=(0.1, 100.0), rms_range=RMS_RANGE, kind="strain",
+                                       caption=f"CETI turbulence → {s} (RMS over {RMS_RANGE[0]:g}–{RMS_RANGE[1]:g} "
+                                       "rad/s in the legend; shaded: integration range)", axis=s, labels=labels))
     title = ("Design report: " + views[0].label) if len(views) == 1 else (
         "Design comparison: " + ", ".join(v.label for v in views))
     toc = [("summary", "Summary"), ("key-figures", "Key figures"), ("specs", "Specifications"),
            ("windows", "Spec windows")] + [(f"axis-{a['name']}", a["name"]) for a in axes]
     if strain_figures:
         toc.append(("strain", "Strain"))
+    stage_figure = _stage_figure(page, views, colors)
+    if renderer is None:
+        with FigureRenderer(workers=0) as serial:
+            page.fill(serial)
+    else:
+        page.fill(renderer)
     env = jinja2.Environment(autoescape=True, undefined=jinja2.StrictUndefined)
-    page = env.from_string(_TEMPLATE).render(
-        title=title, toc=toc, notes=notes, designs=designs, stage_figure=_stage_figure(views, colors),
+    return env.from_string(_TEMPLATE).render(
+        title=title, toc=toc, notes=notes, designs=designs, stage_figure=stage_figure,
         key_table=_key_table(views), spec_groups=_spec_groups(views), axes=axes,
         strain_figures=strain_figures, level_colors=P.LEVEL_COLORS, version=workbench.__version__,
         elapsed=f"{time.perf_counter() - started:.1f}")
-    return page
 
 
-def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = None) -> Path:
+def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = None,
+                 workers: int | None = None) -> Path:
     """Render the HTML report of one result directory, or the comparison of several.
 
     Parameters
@@ -539,6 +596,10 @@ def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = Non
     out : path-like, optional
         Output file. Default ``<first dir>/report.html`` for one directory and
         ``<first dir>/comparison.html`` for several.
+    workers : int, optional
+        Worker processes drawing figures beside this one (0: this process only; default one
+        per further CPU, :func:`workbench.report.figure_jobs.default_workers`). The page is the
+        same bytes for any number.
 
     Returns
     -------
@@ -562,6 +623,8 @@ def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = Non
         base = dirs[0] if dirs[0].is_dir() else dirs[0].parent
         out = base / ("report.html" if len(dirs) == 1 else "comparison.html")
     check_writable(out)  # before the figures are rendered (seconds)
-    views = [collect(d) for d in dirs]
-    page = render(views, started)
+    # the workers start first: they import matplotlib while this process collects the data
+    with FigureRenderer(workers) as renderer:
+        views = [collect(d) for d in dirs]
+        page = render(views, started, renderer)
     return atomic_write(out, page)

@@ -12,6 +12,8 @@ report's one zone outline (:func:`~workbench.report.plots.exclusion_zone_outline
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -26,6 +28,52 @@ DESIGN_STYLE = {"color": "#1f4e9c", "marker": "o", "markersize": 7, "zorder": 5}
 #: Size of a spec window, and of the normalized-value bar that stands in for a missing one, in.
 WINDOW_SIZE = (3.6, 3.0)
 LEVEL_BAR_SIZE = (3.6, 1.6)
+
+
+@dataclass(frozen=True)
+class WindowPlan:
+    """What one spec window shows, as plain data (it pickles: a worker process may draw it).
+
+    Attributes
+    ----------
+    key : str
+        The spec's id (the title of the normalized-value fallback).
+    title : str
+        The window's title (name, axis, type, description, Level).
+    window : object or None
+        The spec's window (a kind of :mod:`workbench.specs.window`); None when the spec has
+        none or the result is not evaluable.
+    not_evaluable : str or None
+        Why the result is not evaluable at these gains.
+    normalized : float
+        The result's normalized value (the fallback bar).
+    """
+
+    key: str
+    title: str
+    window: Any = None
+    not_evaluable: str | None = None
+    normalized: float | None = math.nan
+
+
+def window_plan(key: str, spec, result) -> WindowPlan:
+    """The :class:`WindowPlan` of one evaluated spec (see :func:`spec_window`)."""
+    reason = result.plot_data.get("not_evaluable")
+    window = None if reason is not None else spec.window(result)
+    return WindowPlan(key, f"{spec.name} ({spec.axis}) — {spec.type}\n{spec.description} — Level {result.level}",
+                      window, None if reason is None else str(reason), result.normalized)
+
+
+def draw_window(plan: WindowPlan) -> Figure:
+    """The figure of a :class:`WindowPlan`: the spec's own plane, the reason it is not evaluable,
+    or its normalized value (:func:`level_bar`) when it has no window."""
+    if plan.not_evaluable is not None or plan.window is not None:
+        fig, ax = new_figure(WINDOW_SIZE)
+        _draw_plan(ax, plan)
+        return fig
+    fig, ax = new_figure(LEVEL_BAR_SIZE)
+    level_bar(plan.normalized, f"{plan.key} (normalized)", ax=ax)
+    return fig
 
 
 def spec_window(key: str, spec, result) -> Figure:
@@ -43,13 +91,7 @@ def spec_window(key: str, spec, result) -> Figure:
     -------
     Figure
     """
-    if "not_evaluable" in result.plot_data or spec.window(result) is not None:
-        fig, ax = new_figure(WINDOW_SIZE)
-        draw_spec_window(ax, spec, result)
-        return fig
-    fig, ax = new_figure(LEVEL_BAR_SIZE)
-    level_bar(result.normalized, f"{key} (normalized)", ax=ax)
-    return fig
+    return draw_window(window_plan(key, spec, result))
 
 
 def draw_spec_window(ax, spec, result):
@@ -66,18 +108,21 @@ def draw_spec_window(ax, spec, result):
     ValueError
         The spec has no window of its own (its :meth:`window` is None).
     """
-    if "not_evaluable" in result.plot_data:
-        ax.text(0.5, 0.5, f"not evaluable at these gains:\n{result.plot_data['not_evaluable']}",
+    plan = window_plan(getattr(spec, "id", f"{spec.name}.{spec.axis}"), spec, result)
+    if plan.window is None and plan.not_evaluable is None:
+        raise ValueError(f"{spec.name} has no window of its own (draw its level_bar)")
+    return _draw_plan(ax, plan)
+
+
+def _draw_plan(ax, plan: WindowPlan):
+    if plan.not_evaluable is not None:
+        ax.text(0.5, 0.5, f"not evaluable at these gains:\n{plan.not_evaluable}",
                 ha="center", va="center", wrap=True, transform=ax.transAxes)
         ax.set_xticks([])
         ax.set_yticks([])
     else:
-        window = spec.window(result)
-        if window is None:
-            raise ValueError(f"{spec.name} has no window of its own (draw its level_bar)")
-        _DRAW[type(window)](ax, window)
-    ax.set_title(f"{spec.name} ({spec.axis}) — {spec.type}\n{spec.description} — Level {result.level}",
-                 fontsize=8)
+        _DRAW[type(plan.window)](ax, plan.window)
+    ax.set_title(plan.title, fontsize=8)
     ax.tick_params(labelsize=7)
     return ax
 
@@ -251,4 +296,4 @@ def _s_plane_regions(ax, win: SPlaneRegions) -> None:
 _DRAW = {LevelBands: _level_bands, BoxRegions: _box_regions, NicholsZones: _nichols_zones,
          LineRegions: _line_regions, SPlaneRegions: _s_plane_regions}
 
-__all__ = ["spec_window", "draw_spec_window", "level_bar", "DESIGN_STYLE", "WINDOW_SIZE", "LEVEL_BAR_SIZE"]
+__all__ = ["spec_window", "draw_spec_window", "WindowPlan", "window_plan", "draw_window", "level_bar", "DESIGN_STYLE", "WINDOW_SIZE", "LEVEL_BAR_SIZE"]
