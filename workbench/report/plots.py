@@ -33,6 +33,7 @@ element ids unique per figure so that many figures can be inlined in one HTML pa
 from __future__ import annotations
 
 import base64
+import contextlib
 import functools
 import io
 import itertools
@@ -44,7 +45,9 @@ from typing import Sequence
 import numpy as np
 from matplotlib import rc_context
 from matplotlib.figure import Figure
+from matplotlib.mathtext import MathTextParser
 from matplotlib.patches import Polygon
+from matplotlib.textpath import TextToPath
 
 from workbench.specs.disturbance import disturbance_rejection
 from workbench.specs.rms import rms
@@ -267,6 +270,32 @@ def new_figure(size=BODE_SIZE, nrows: int = 1, ncols: int = 1, sharex: bool = Fa
     return fig, axes
 
 
+class _SharedMathTextToPath(TextToPath):
+    """matplotlib's text-to-path converter with one mathtext parser for every figure: its cache
+    of parsed labels (the log axes' ``10^k``) is then reused from figure to figure instead of
+    parsed again by each new renderer (a sixth of the report's drawing time; same output)."""
+
+    parser = MathTextParser("path")
+
+    def __init__(self):
+        super().__init__()
+        self.mathtext_parser = self.parser
+
+
+@contextlib.contextmanager
+def _shared_mathtext():
+    """Renderers made inside take the shared mathtext parser (matplotlib's renderers build their
+    converter from ``matplotlib.text.TextToPath``; the original is restored on leaving)."""
+    import matplotlib.text
+
+    original = matplotlib.text.TextToPath
+    matplotlib.text.TextToPath = _SharedMathTextToPath
+    try:
+        yield
+    finally:
+        matplotlib.text.TextToPath = original if original is not _SharedMathTextToPath else TextToPath
+
+
 def to_svg(fig: Figure, salt: str | None = None) -> str:
     """The figure as an ``<svg>`` element for inlining in HTML (no XML prolog or DOCTYPE).
 
@@ -276,7 +305,7 @@ def to_svg(fig: Figure, salt: str | None = None) -> str:
     """
     salt = salt if salt is not None else f"fig{next(_svg_counter)}"
     buf = io.StringIO()
-    with rc_context({**_RC, "svg.hashsalt": salt}):
+    with rc_context({**_RC, "svg.hashsalt": salt}), _shared_mathtext():
         fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
     text = buf.getvalue()
     start = text.find("<svg")
