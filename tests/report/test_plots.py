@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import math
 import re
-import xml.etree.ElementTree as ET
 
 import control
 import numpy as np
@@ -157,24 +156,3 @@ def test_strain_rms_in_legend_matches_closed_form():
     expected = math.sqrt((math.atan(100 / a) - math.atan(1 / a)) / a / math.pi)
     value = float(re.search(r"RMS ([0-9.e+-]+)", text).group(1))
     assert value == pytest.approx(expected, rel=2e-3)
-
-
-def test_svg_ids_unique_and_no_external_reference():
-    f1 = P.bode([P.Curve("A", W, _loop())])
-    f2 = P.bode([P.Curve("A", W, _loop())])
-    s1, s2 = P.to_svg(f1, salt="a"), P.to_svg(f2, salt="b")
-    ids1 = set(re.findall(r'id="([^"]+)"', s1))
-    ids2 = set(re.findall(r'id="([^"]+)"', s2))
-    assert ids1 and not (ids1 & ids2)
-    # every reference points at an id of the same figure
-    refs = set(re.findall(r'href="#([^"]+)"', s1)) | set(re.findall(r"url\(#([^)]+)\)", s1))
-    assert refs and refs <= ids1
-    assert P.to_svg(f1, salt="a") == s1  # deterministic
-    root = ET.fromstring(s1)
-    for el in root.iter():
-        for k, v in el.attrib.items():
-            if k.endswith("href"):
-                assert v.startswith("#"), v
-    assert "<metadata" not in s1 and s1.startswith("<svg")
-    png = P.to_html(f1, max_svg_bytes=10)
-    assert png.startswith('<img') and "data:image/png;base64," in png

@@ -4,7 +4,7 @@ processes, with the same bytes either way.
 A :class:`FigureJob` names a module-level drawing function (``plots.bode``,
 ``spec_windows.draw_window``, ...), its arguments as plain data (curves, time traces, window
 data, tables) and the salt of the figure's SVG ids. :func:`run_job` draws it and encodes it
-(:func:`workbench.report.plots.to_html`). :class:`FigureRenderer` runs a list of jobs: in this
+(:func:`workbench.report.inline_figures.to_html`). :class:`FigureRenderer` runs a list of jobs: in this
 process alone, or with worker processes started with ``spawn`` (safe beside threads and on every
 platform) that take jobs from the front of the list while this process takes them from the back,
 so the work starts at once and the workers join when they have imported matplotlib. Each job's
@@ -83,12 +83,12 @@ def run_job(job: FigureJob):
     Returns
     -------
     str or list of (str, str) or JobFailure
-        The figure's inline HTML (:func:`workbench.report.plots.to_html`), or ``(title, html)``
+        The figure's inline HTML (:func:`workbench.report.inline_figures.to_html`), or ``(title, html)``
         per figure of a list, or the failure of a job with ``error`` set.
     """
     from matplotlib.figure import Figure
 
-    from workbench.report.plots import to_html
+    from workbench.report.inline_figures import to_html
 
     try:
         drawn = job.draw(*job.args, **job.kwargs)
@@ -127,7 +127,7 @@ def _start_worker(settings: dict) -> None:
     import matplotlib
 
     matplotlib.rcParams.update(settings)
-    importlib.import_module("workbench.report.plots")
+    importlib.import_module("workbench.report.inline_figures")
 
 
 def _ready() -> bool:

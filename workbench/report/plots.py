@@ -1,10 +1,11 @@
-"""The report's figure primitives and its response figures: matplotlib, inline SVG.
+"""The report's figure primitives and its response figures (matplotlib).
 
 The only plotting layer of the workbench is this package (the spec library describes its windows
 as data and draws nothing). This module draws the figures of the design report in the planes
 the dissertation uses (Ch. 6) and holds the primitives the other figure modules build on
 (:func:`new_figure`, :func:`styled`, :func:`add_legend`, the colours, :func:`magnitude_db`,
-:func:`phase_deg` / :func:`loop_phase_deg`, :func:`exclusion_zone_outline`, the SVG output):
+:func:`phase_deg` / :func:`loop_phase_deg`, :func:`exclusion_zone_outline`); they are turned into
+inline SVG or PNG by :mod:`workbench.report.inline_figures`:
 
 - broken-loop Bode with crossovers and margins marked (Figs 6.11, 6.13, 6.15, 6.17);
 - Nichols charts over a frequency range with the exclusion zone(s) around (-180 deg, 0 dB)
@@ -27,27 +28,20 @@ comparison); the command model is black dashed; exclusion zones are red.
 
 Figures are :class:`matplotlib.figure.Figure` objects made without pyplot (no global state, no
 interactive backend, no backend switch; the Agg/SVG canvases are used directly), so this module
-is safe to import from any process, and :func:`to_svg` makes the SVG text deterministic and its
-element ids unique per figure so that many figures can be inlined in one HTML page.
+is safe to import from any process, worker processes included
+(:mod:`workbench.report.figure_jobs`).
 """
 from __future__ import annotations
 
-import base64
-import contextlib
 import functools
-import io
-import itertools
 import math
-import re
 from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
 from matplotlib import rc_context
 from matplotlib.figure import Figure
-from matplotlib.mathtext import MathTextParser
 from matplotlib.patches import Polygon
-from matplotlib.textpath import TextToPath
 
 from workbench.specs.disturbance import disturbance_rejection
 from workbench.specs.rms import rms
@@ -70,11 +64,11 @@ MAGNITUDE_FLOOR = 1e-20
 #: Default figure sizes, in.
 BODE_SIZE = (6.4, 4.6)
 SMALL_SIZE = (3.2, 2.6)
-_RC = {"svg.fonttype": "none", "font.size": 8.0, "axes.titlesize": 9.0, "axes.labelsize": 8.0,
+#: The report's matplotlib settings (fonts, grid, lines), applied while figures are built and drawn.
+REPORT_RC = {"svg.fonttype": "none", "font.size": 8.0, "axes.titlesize": 9.0, "axes.labelsize": 8.0,
        "legend.fontsize": 7.0, "xtick.labelsize": 7.0, "ytick.labelsize": 7.0,
        "axes.grid": True, "grid.alpha": 0.35, "grid.linewidth": 0.5, "lines.linewidth": 1.3,
        "path.simplify": True, "path.simplify_threshold": 0.2}
-_svg_counter = itertools.count()
 
 
 def styled(func):
@@ -82,7 +76,7 @@ def styled(func):
     and ticks created anywhere in it use them (every figure function of the report uses it)."""
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
-        with rc_context(_RC):
+        with rc_context(REPORT_RC):
             return func(*args, **kwargs)
     return wrapper
 
@@ -252,7 +246,7 @@ def exclusion_zone_outline(gm_db: float, pm_deg: float, shape: str = "ellipse",
     return center_deg + pm_deg * x, gm_db * y
 
 
-# ---------------------------------------------------------------------------- output
+# ---------------------------------------------------------------------------- figures
 def new_figure(size=BODE_SIZE, nrows: int = 1, ncols: int = 1, sharex: bool = False,
                margins_in=(0.62, 0.12, 0.45, 0.36), hspace: float = 0.12):
     """A pyplot-free figure and its axes (array when more than one), sizes in inches.
@@ -261,81 +255,13 @@ def new_figure(size=BODE_SIZE, nrows: int = 1, ncols: int = 1, sharex: bool = Fa
     layout engine: constrained layout measured every tick label of every figure and was half
     of the report's generation time.
     """
-    with rc_context(_RC):
+    with rc_context(REPORT_RC):
         fig = Figure(figsize=size)
         axes = fig.subplots(nrows, ncols, sharex=sharex, squeeze=True)
         left, right, bottom, top = margins_in
         fig.subplots_adjust(left=left / size[0], right=1.0 - right / size[0], bottom=bottom / size[1],
                             top=1.0 - top / size[1], hspace=hspace, wspace=0.3)
     return fig, axes
-
-
-class _SharedMathTextToPath(TextToPath):
-    """matplotlib's text-to-path converter with one mathtext parser for every figure: its cache
-    of parsed labels (the log axes' ``10^k``) is then reused from figure to figure instead of
-    parsed again by each new renderer (a sixth of the report's drawing time; same output)."""
-
-    parser = MathTextParser("path")
-
-    def __init__(self):
-        super().__init__()
-        self.mathtext_parser = self.parser
-
-
-@contextlib.contextmanager
-def _shared_mathtext():
-    """Renderers made inside take the shared mathtext parser (matplotlib's renderers build their
-    converter from ``matplotlib.text.TextToPath``; the original is restored on leaving)."""
-    import matplotlib.text
-
-    original = matplotlib.text.TextToPath
-    matplotlib.text.TextToPath = _SharedMathTextToPath
-    try:
-        yield
-    finally:
-        matplotlib.text.TextToPath = original if original is not _SharedMathTextToPath else TextToPath
-
-
-def to_svg(fig: Figure, salt: str | None = None) -> str:
-    """The figure as an ``<svg>`` element for inlining in HTML (no XML prolog or DOCTYPE).
-
-    Element ids are hashed with ``salt`` (default: a per-process counter), so two figures in one
-    page never share a clip-path id, and the output is deterministic for a given salt; the date
-    metadata is dropped.
-    """
-    salt = salt if salt is not None else f"fig{next(_svg_counter)}"
-    buf = io.StringIO()
-    with rc_context({**_RC, "svg.hashsalt": salt}), _shared_mathtext():
-        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
-    text = buf.getvalue()
-    start = text.find("<svg")
-    svg = re.sub(r"\s*<metadata>.*?</metadata>", "", text[start:], count=1, flags=re.S)
-    # matplotlib's group ids ("axes_1", "line2d_3") repeat in every figure: prefix every id and
-    # every reference to one, so the page stays valid HTML with unique ids
-    prefix = re.sub(r"[^A-Za-z0-9_-]", "_", salt) + "-"
-    svg = re.sub(r'\bid="([^"]+)"', lambda m: f'id="{prefix}{m.group(1)}"', svg)
-    svg = re.sub(r'href="#([^"]+)"', lambda m: f'href="#{prefix}{m.group(1)}"', svg)
-    svg = re.sub(r"url\(#([^)]+)\)", lambda m: f"url(#{prefix}{m.group(1)})", svg)
-    # responsive in the page, aspect ratio kept by the viewBox matplotlib writes
-    return re.sub(r"<svg ", '<svg class="figure" style="max-width:100%;height:auto" ', svg, count=1)
-
-
-def to_png_data_uri(fig: Figure, dpi: int = 110) -> str:
-    """The figure as a ``data:image/png;base64,...`` URI (for figures whose SVG would be huge)."""
-    buf = io.BytesIO()
-    with rc_context(_RC):
-        fig.savefig(buf, format="png", dpi=dpi)
-    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
-
-
-def to_html(fig: Figure, max_svg_bytes: int = 600_000, salt: str | None = None,
-            alt: str = "figure") -> str:
-    """Inline HTML for a figure: its SVG, or an ``<img>`` PNG data URI when the SVG exceeds
-    ``max_svg_bytes``."""
-    svg = to_svg(fig, salt)
-    if len(svg.encode("utf-8")) <= max_svg_bytes:
-        return svg
-    return f'<img class="figure" alt="{alt}" src="{to_png_data_uri(fig)}">'
 
 
 # ---------------------------------------------------------------------------- helpers
