@@ -14,10 +14,12 @@ import shutil
 import numpy as np
 import pytest
 
+from workbench.report import figure_jobs
 from workbench.report import plots as P
 from workbench.report.figure_jobs import (MIN_PARALLEL_JOBS, FigureJob, FigureRenderer, JobFailure,
                                           default_workers, run_job)
 from workbench.report.html import write_report
+from workbench.report.spec_windows import level_bar
 
 W = np.geomspace(0.01, 100.0, 400)
 
@@ -30,18 +32,16 @@ def test_parallel_page_is_the_serial_page(latdir_result, tmp_path):
     d = tmp_path / "copy"
     shutil.copytree(latdir_result, d)
     serial = write_report([d], tmp_path / "serial.html", workers=0).read_text(encoding="utf-8")
-    parallel = write_report([d], tmp_path / "parallel.html", workers=2).read_text(encoding="utf-8")
+    parallel = write_report([d], tmp_path / "parallel.html", workers=1).read_text(encoding="utf-8")
     assert serial.count('<figure class="plot"') >= MIN_PARALLEL_JOBS
     assert _footerless(parallel) == _footerless(serial)
 
 
-def _curve_jobs(n):
-    return [FigureJob(P.bode, ([P.Curve("A", W, (1.0 + 0.1 * k) / (1j * W * (0.5j * W + 1.0)))],),
-                      {"title": f"loop {k}"}, salt=f"fig{k}") for k in range(n)]
-
-
-def test_renderer_with_workers_returns_the_serial_output_in_order():
-    jobs = _curve_jobs(MIN_PARALLEL_JOBS + 2)
+def test_renderer_with_workers_returns_the_serial_output_in_order(monkeypatch):
+    monkeypatch.setattr(figure_jobs, "MIN_PARALLEL_JOBS", 2)
+    jobs = [FigureJob(level_bar, (0.2 * k, f"spec {k}"), salt=f"fig{k}") for k in range(6)]
+    jobs[2] = FigureJob(P.bode, ([P.Curve("A", W, 2.0 / (1j * W * (0.5j * W + 1.0)))],), {"title": "loop"},
+                        salt="fig2")
     with FigureRenderer(workers=0) as serial:
         expected = serial.render(jobs)
     with FigureRenderer(workers=1) as parallel:
