@@ -4,9 +4,9 @@ for a figure whose SVG would be huge.
 :func:`to_svg` draws with the report's settings (:data:`workbench.report.plots.REPORT_RC`) and
 two savings that change no byte of the output (the report benchmark checks it on every figure):
 
-- one mathtext parser per set of font settings for all figures: matplotlib makes a new parser,
-  and so a new cache of parsed labels, for every renderer, so the log axes' ``10^k`` labels were
-  parsed again in every figure (a sixth of the drawing time);
+- one mathtext parser and one memo of text sizes per set of font settings for all figures:
+  matplotlib makes both anew for every renderer, so the log axes' ``10^k`` labels were parsed
+  again, and every tick label measured again, in every figure (a sixth of the drawing time);
 - tick locators that return only the ticks in view (:class:`InViewLocator`): matplotlib builds a
   tick (two lines, a grid line, two labels) for every location its locator returns, a third of
   them outside the axes on the report's log axes, and then draws only those inside.
@@ -33,18 +33,30 @@ from workbench.report.plots import REPORT_RC
 #: tick under a major one (1e-5), so every tick drawn, and every major tick that hides a minor
 #: one, is kept.
 IN_VIEW_TOLERANCE = 1e-4
+#: Text sizes kept per set of font settings before the memo starts again.
+MAX_TEXT_SIZES = 20_000
 _svg_counter = itertools.count()
-_parsers: dict = {}
+_shared: dict = {}
 
 
 class _SharedMathTextToPath(TextToPath):
-    """matplotlib's text-to-path converter, its mathtext parser shared by every converter made
-    under the same font settings (the parser's cache of parsed labels goes with it)."""
+    """matplotlib's text-to-path converter whose mathtext parser and memo of text sizes are
+    shared by every converter made under the same font settings (matplotlib keeps both per
+    renderer, that is per figure)."""
 
     def __init__(self):
         super().__init__()
         fonts = tuple((k, str(v)) for k, v in sorted(rcParams.items()) if k.startswith(("mathtext.", "font.")))
-        self.mathtext_parser = _parsers.setdefault(fonts, MathTextParser("path"))
+        self.mathtext_parser, self.text_sizes = _shared.setdefault(fonts, (MathTextParser("path"), {}))
+
+    def get_text_width_height_descent(self, s, prop, ismath):
+        key = (s, prop.copy(), ismath)      # a copy: FontProperties hash by their mutable state
+        size = self.text_sizes.get(key)
+        if size is None:
+            if len(self.text_sizes) >= MAX_TEXT_SIZES:
+                self.text_sizes.clear()
+            size = self.text_sizes[key] = super().get_text_width_height_descent(s, prop, ismath)
+        return size
 
 
 @contextlib.contextmanager
