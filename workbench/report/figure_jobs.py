@@ -103,13 +103,20 @@ def run_job(job: FigureJob):
 
 
 def default_workers() -> int:
-    """Worker processes to start beside this one: one per further CPU this process may use
-    (none on one CPU), at most :data:`MAX_WORKERS`."""
+    """Worker processes to start beside this one: one per idle CPU this process may use (its CPUs
+    less the one-minute load average, counted as at least this process's one), at most
+    :data:`MAX_WORKERS`; none on one CPU or a busy machine, where a worker's start (about a
+    second of imports) costs more than it saves. The page does not depend on the number."""
     try:
         cpus = len(os.sched_getaffinity(0))
     except AttributeError:          # not on Linux
         cpus = os.cpu_count() or 1
-    return max(0, min(cpus - 1, MAX_WORKERS))
+    try:
+        load = os.getloadavg()[0]
+    except (AttributeError, OSError):   # no load average (Windows)
+        load = 1.0
+    idle = int(cpus - max(load, 1.0) + 0.5)
+    return max(0, min(cpus - 1, idle, MAX_WORKERS))
 
 
 def _matplotlib_settings() -> dict:
