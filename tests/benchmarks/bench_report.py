@@ -2,31 +2,31 @@
 baseline revision in one run, and whether the page's figures look the same.
 
 Run on demand: ``OPENBLAS_NUM_THREADS=1 python -m tests.benchmarks.bench_report [RESULT_DIR ...]
-[--baseline REV] [--repeat N] [--profile]``. Without a result directory it first runs ``design
-run designs/lctr_hover_latdir.yaml`` into a temporary one (``designs/lctr_acah_full.yaml``, the
-full-order design, takes one to two minutes: pass its result directory instead).
+[--baseline REV] [--rounds N] [--repeat N] [--profile]``. Without a result directory it first
+runs ``design run designs/lctr_hover_latdir.yaml`` into a temporary one (``design run
+designs/lctr_acah_full.yaml``, the full-order design, takes one to two minutes: pass its result
+directory instead).
 
 Measured per result directory, in a process that has collected it once (as at the end of
-``design run``, imports and plant cache warm), best of ``--repeat``:
+``design run``: imports and plant cache warm), best of ``--repeat``:
 
 - ``write_report`` end to end (collect, draw and encode the figures, the page, the atomic
   write) with the default worker processes (one per idle CPU), with none (``workers=0``) and
-  with one per further CPU, and its phases:
-  ``collect`` (responses, key figures and specs at the result's gains) and ``render`` (figures
-  and page);
+  with one per further CPU, and its phases: ``collect`` (responses, key figures and specs at the
+  result's gains) and ``render`` (figures and page, in this process; wall and CPU time);
 - ``design report RESULT_DIR`` in a fresh interpreter (imports, plant cache read, everything);
 - with ``--profile`` the shares of the serial render under cProfile: building the figures'
   artists, matplotlib's draw and encode (``savefig``: layout, ticks, text, paths to SVG), the
   rest (page template).
 
-``--baseline REV`` (default ``0880a75``, the code before parallel rendering) extracts
-``workbench/``, ``specs/``, ``designs/``, ``models/`` of that revision with ``git archive`` into a
-temporary folder (with this checkout's ``reports/.cache``), measures the same there in a
-subprocess, and prints both and their ratio. The look check compares every figure of the two
-pages ``design report`` wrote in a fresh process (the ``<figure>`` elements; the page but for its
-footer's timing): byte-identical
-SVG is pixel-identical; figures that differ are rasterised with cairosvg where installed and
-their worst pixel difference printed. ``--baseline none`` skips it.
+``--baseline REV`` (default ``0880a75``, the code before these changes) extracts ``workbench/``,
+``specs/``, ``designs/``, ``models/`` of that revision with ``git archive`` into a temporary
+folder (with this checkout's ``reports/.cache``); the baseline and this checkout are measured in
+subprocesses, alternately for ``--rounds`` rounds (a change of machine load then hits both), and
+the best of each is printed with their ratio. The look check compares every figure of the pages
+``design report`` wrote in a fresh process (the ``<figure>`` elements; and the page but for its
+footer's timing): byte-identical SVG is pixel-identical; figures that differ are rasterised with
+cairosvg where installed and their worst pixel difference printed. ``--baseline none`` skips it.
 """
 from __future__ import annotations
 
@@ -56,6 +56,17 @@ def best(fn, repeat):
         t = time.perf_counter()
         out = fn()
         t_best = min(t_best, time.perf_counter() - t)
+    return t_best, out
+
+
+def best_cpu(fn, repeat):
+    """Best CPU time (s) of this process for ``fn()`` over ``repeat`` calls (steadier than the
+    wall clock on a machine shared with other jobs)."""
+    t_best, out = float("inf"), None
+    for _ in range(repeat):
+        t = time.process_time()
+        out = fn()
+        t_best = min(t_best, time.process_time() - t)
     return t_best, out
 
 
@@ -93,6 +104,7 @@ def measure(result: Path, repeat: int, profile: bool, out_dir: Path) -> dict:
     out = {"module": workbench.__file__, "parallel": parallel}
     out["collect"], view = best(lambda: data.collect(result), repeat)
     out["render"], page = best(lambda: html.render([view]), repeat)
+    out["render_cpu"], _ = best_cpu(lambda: html.render([view]), repeat)
     out["figures"] = page.count('<figure class="plot"')
     out["png"] = page.count("data:image/png")
     page_file = out_dir / "report.html"
@@ -157,9 +169,8 @@ def look(page_a: str, page_b: str) -> str:
     return f"{len(differ)} of {len(a)} figures differ in their SVG text; worst pixel difference {worst:g} of 255"
 
 
-def baseline(rev: str, results: list[Path], repeat: int, profile: bool, tmp: Path) -> list[dict]:
-    """Run this script's measurement on the files of revision ``rev``, extracted into ``tmp``, in
-    a subprocess (its pages are written under ``tmp/pages``)."""
+def extract(rev: str, tmp: Path) -> Path:
+    """The files of revision ``rev`` in ``tmp`` (with this checkout's plant cache)."""
     tmp.mkdir(parents=True)
     paths = ["workbench", "specs", "designs", "models"]
     archive = subprocess.run(["git", "-C", str(REPO), "archive", rev, *paths], check=True,
@@ -168,20 +179,39 @@ def baseline(rev: str, results: list[Path], repeat: int, profile: bool, tmp: Pat
     cache = REPO / "reports" / ".cache"
     if cache.is_dir():
         shutil.copytree(cache, tmp / "reports" / ".cache")
-    env = dict(os.environ, PYTHONPATH=f"{tmp}{os.pathsep}{REPO}", BENCH_REPORT_ROOT=str(tmp))
-    args = [sys.executable, "-m", "tests.benchmarks.bench_report", "--json", str(tmp / "pages"),
+    return tmp
+
+
+def run_tree(tree: Path, results: list[Path], repeat: int, profile: bool, pages: Path) -> list[dict]:
+    """This script's measurement with the ``workbench`` of ``tree`` in a subprocess."""
+    env = dict(os.environ, PYTHONPATH=f"{tree}{os.pathsep}{REPO}", BENCH_REPORT_ROOT=str(tree))
+    args = [sys.executable, "-m", "tests.benchmarks.bench_report", "--json", str(pages),
             "--repeat", str(repeat), *(["--profile"] if profile else []), *map(str, results)]
-    proc = subprocess.run(args, env=env, capture_output=True, text=True, cwd=tmp)
+    proc = subprocess.run(args, env=env, capture_output=True, text=True, cwd=tree)
     if proc.returncode:
-        raise SystemExit(f"baseline {rev} failed:\n{proc.stderr[-3000:]}")
+        raise SystemExit(f"measurement with {tree} failed:\n{proc.stderr[-3000:]}")
     return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def merged(runs: list[list[dict]]) -> list[dict]:
+    """Per result directory, the best (smallest) of every timing over the rounds."""
+    out = []
+    for per_round in zip(*runs):
+        best_of = dict(per_round[0])
+        for r in per_round[1:]:
+            for k, v in r.items():
+                if isinstance(v, float) and k != "bytes":
+                    best_of[k] = min(best_of[k], v)
+        out.append(best_of)
+    return out
 
 
 def show(name: str, cur: dict, base: dict | None, rev: str) -> None:
     print(f"\n{name}: {cur['figures']} figures ({cur['png']} as PNG), {cur['bytes'] / 1e6:.2f} MB")
     rows = [(f"write_report, default ({cur.get('default_workers', 0)} workers)", "end_to_end"),
             ("  the same, no workers", "end_to_end_serial"), (f"  the same, {WORKERS} worker(s)", "end_to_end_parallel"),
-            ("  collect", "collect"), ("  render (serial)", "render"), ("design report (fresh process)", "cli")]
+            ("  collect", "collect"), ("  render (serial)", "render"), ("  render (serial), CPU time", "render_cpu"),
+            ("design report (fresh process)", "cli")]
     for text, key in rows:
         line = f"  {text:33s} {cur[key]:6.2f} s"
         if base is not None:
@@ -203,7 +233,8 @@ def show(name: str, cur: dict, base: dict | None, rev: str) -> None:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser()
     parser.add_argument("results", nargs="*", type=Path, help="result directories (default: run the lat/dir design)")
-    parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--repeat", type=int, default=2, help="repeats per round")
+    parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds of baseline and current")
     parser.add_argument("--baseline", default=DEFAULT_BASELINE, help="git revision to time side by side ('none': skip)")
     parser.add_argument("--profile", action="store_true", help="also print the shares of the render under cProfile")
     parser.add_argument("--json", metavar="DIR", type=Path, help=argparse.SUPPRESS)
@@ -227,13 +258,18 @@ def main(argv=None) -> int:
             print(json.dumps(out))
             return 0
         rev = None if args.baseline in ("", "none") else args.baseline
-        base = baseline(rev, results, args.repeat, args.profile, work / "baseline") if rev else None
+        tree = extract(rev, work / "baseline") if rev else None
+        base_runs, cur_runs = [], []
+        for k in range(args.rounds):        # interleaved, so a change of machine load hits both
+            if tree is not None:
+                base_runs.append(run_tree(tree, results, args.repeat, args.profile, work / f"base{k}"))
+            cur_runs.append(run_tree(REPO, results, args.repeat, args.profile, work / f"cur{k}"))
+        base = merged(base_runs) if base_runs else None
         if base is not None:
             print(f"baseline {rev}: workbench imported from {base[0]['module']}")
+        print(f"best of {args.rounds} interleaved rounds of {args.repeat} repeats")
         for k, r in enumerate(results):
-            (work / str(k)).mkdir()
-            cur = measure(r, args.repeat, args.profile, work / str(k))
-            show(r.name, cur, None if base is None else base[k], rev)
+            show(r.name, merged(cur_runs)[k], None if base is None else base[k], rev)
     finally:
         if not args.json:
             shutil.rmtree(work, ignore_errors=True)

@@ -156,3 +156,42 @@ def test_strain_rms_in_legend_matches_closed_form():
     expected = math.sqrt((math.atan(100 / a) - math.atan(1 / a)) / a / math.pi)
     value = float(re.search(r"RMS ([0-9.e+-]+)", text).group(1))
     assert value == pytest.approx(expected, rel=2e-3)
+
+
+def _svg_of(fig) -> str:
+    import io
+
+    from matplotlib import rc_context
+
+    buf = io.StringIO()
+    with rc_context({**P.REPORT_RC, "svg.hashsalt": "t"}):
+        fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None})
+    return buf.getvalue()
+
+
+def test_template_figure_draws_what_a_built_figure_draws():
+    """``new_figure`` hands out copies of a pickled template (ticks built ahead); the reference is
+    the same layout built directly with matplotlib: the SVG matplotlib writes must be the same,
+    for the first figure of the layout and for one from the kept template."""
+    from matplotlib import rc_context
+    from matplotlib.figure import Figure
+
+    size, (left, right, bottom, top) = P.BODE_SIZE, (0.62, 0.12, 0.45, 0.36)
+    svgs = []
+    for _ in range(2):
+        fig, (ax_m, ax_p) = P.new_figure(size, 2, 1, sharex=True, log_x=True)
+        with rc_context(P.REPORT_RC):
+            ref = Figure(figsize=size)
+            ref_m, ref_p = ref.subplots(2, 1, sharex=True)
+            ref.subplots_adjust(left=left / size[0], right=1.0 - right / size[0], bottom=bottom / size[1],
+                                top=1.0 - top / size[1], hspace=0.12, wspace=0.3)
+        for m, p in ((ax_m, ax_p), (ref_m, ref_p)):
+            m.plot(W, P.magnitude_db(_loop()), label="L")
+            p.plot(W, P.phase_deg(_loop()))
+            p.set_xscale("log")
+            p.set_xlim(0.1, 100.0)
+            m.set_title("loop")
+            m.legend()
+        svgs.append(_svg_of(fig))
+        assert svgs[-1] == _svg_of(ref)
+    assert svgs[0] == svgs[1]

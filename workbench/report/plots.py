@@ -35,11 +35,12 @@ from __future__ import annotations
 
 import functools
 import math
+import pickle
 from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
-from matplotlib import rc_context
+from matplotlib import rc_context, rcParams
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
@@ -69,6 +70,10 @@ REPORT_RC = {"svg.fonttype": "none", "font.size": 8.0, "axes.titlesize": 9.0, "a
        "legend.fontsize": 7.0, "xtick.labelsize": 7.0, "ytick.labelsize": 7.0,
        "axes.grid": True, "grid.alpha": 0.35, "grid.linewidth": 0.5, "lines.linewidth": 1.3,
        "path.simplify": True, "path.simplify_threshold": 0.2}
+
+#: Ticks (major, minor) a template figure holds per axis: the x axis, a log x axis, the y axis.
+TEMPLATE_TICKS = {"x": (10, 1), "log": (8, 36), "y": (10, 1)}
+_templates: dict = {}
 
 
 def styled(func):
@@ -248,20 +253,39 @@ def exclusion_zone_outline(gm_db: float, pm_deg: float, shape: str = "ellipse",
 
 # ---------------------------------------------------------------------------- figures
 def new_figure(size=BODE_SIZE, nrows: int = 1, ncols: int = 1, sharex: bool = False,
-               margins_in=(0.62, 0.12, 0.45, 0.36), hspace: float = 0.12):
+               margins_in=(0.62, 0.12, 0.45, 0.36), hspace: float = 0.12, log_x: bool = False):
     """A pyplot-free figure and its axes (array when more than one), sizes in inches.
 
     The margins are fixed (``left, right, bottom, top`` in inches) rather than computed by a
     layout engine: constrained layout measured every tick label of every figure and was half
-    of the report's generation time.
+    of the report's generation time. ``log_x`` says the x axis will be made logarithmic (by
+    :func:`_freq_axis`, after the curves are drawn, as matplotlib then slices long curves to the
+    view): the template then holds the minor ticks a log axis draws.
+
+    Each layout is built once per process and kept pickled with :data:`TEMPLATE_TICKS` ticks on
+    every axis: a figure unpickles in a third of the time it takes to build, and so do its ticks
+    (matplotlib builds a tick, two lines, a grid line and two labels, for every location drawn
+    and draws only as many as it locates), so the figure drawn is the same.
     """
     with rc_context(REPORT_RC):
-        fig = Figure(figsize=size)
-        axes = fig.subplots(nrows, ncols, sharex=sharex, squeeze=True)
-        left, right, bottom, top = margins_in
-        fig.subplots_adjust(left=left / size[0], right=1.0 - right / size[0], bottom=bottom / size[1],
-                            top=1.0 - top / size[1], hspace=hspace, wspace=0.3)
-    return fig, axes
+        key = (tuple(size), nrows, ncols, sharex, tuple(margins_in), hspace, log_x,
+               tuple((k, repr(v)) for k, v in sorted(rcParams.items())))
+        blob = _templates.get(key)
+        if blob is None:
+            fig = Figure(figsize=size)
+            fig.subplots(nrows, ncols, sharex=sharex, squeeze=True)
+            left, right, bottom, top = margins_in
+            fig.subplots_adjust(left=left / size[0], right=1.0 - right / size[0], bottom=bottom / size[1],
+                                top=1.0 - top / size[1], hspace=hspace, wspace=0.3)
+            for ax in fig.axes:
+                for axis, (major, minor) in ((ax.xaxis, TEMPLATE_TICKS["log" if log_x else "x"]),
+                                             (ax.yaxis, TEMPLATE_TICKS["y"])):
+                    axis.get_major_ticks(major)
+                    axis.get_minor_ticks(minor)
+            blob = _templates[key] = pickle.dumps(fig)
+        fig = pickle.loads(blob)
+    axes = fig.axes
+    return fig, (axes[0] if len(axes) == 1 else np.array(axes, dtype=object).reshape(nrows, ncols).squeeze())
 
 
 # ---------------------------------------------------------------------------- helpers
@@ -339,7 +363,7 @@ def bode(curves: Sequence[Curve], title: str = "", w_range=None, mark_margins: b
     -------
     Figure
     """
-    fig, (ax_m, ax_p) = new_figure(size, 2, 1, sharex=True)
+    fig, (ax_m, ax_p) = new_figure(size, 2, 1, sharex=True, log_x=True)
     for c in curves:
         cw = c.within(w_range)
         ph = _loop_phase_within(c, w_range)
@@ -479,7 +503,7 @@ def command_response(curves: Sequence[Curve], command_model: Curve | Sequence[Cu
     -------
     Figure
     """
-    fig, (ax_m, ax_p) = new_figure(size, 2, 1, sharex=True)
+    fig, (ax_m, ax_p) = new_figure(size, 2, 1, sharex=True, log_x=True)
     models = [] if command_model is None else (
         [command_model] if isinstance(command_model, Curve) else list(command_model))
     for c in list(curves):
@@ -555,7 +579,7 @@ def disturbance_responses(curves: Sequence[Curve], title: str = "", w_range=None
     -------
     Figure
     """
-    fig, ax = new_figure(size)
+    fig, ax = new_figure(size, log_x=True)
     for c in curves:
         cw = c.within(w_range)
         label = c.label
@@ -601,7 +625,7 @@ def strain_responses(curves: Sequence[Curve], title: str = "", unit: str = "stra
     -------
     Figure
     """
-    fig, ax = new_figure(size)
+    fig, ax = new_figure(size, log_x=True)
     for c in curves:
         cw = c.within(w_range)
         label = c.label
