@@ -132,8 +132,17 @@ def measure(result: Path, repeat: int, profile: bool, out_dir: Path) -> dict:
 
 
 def figures(page: str) -> list[str]:
-    """The page's ``<figure>`` elements."""
-    return re.findall(r'<figure class="plot".*?</figure>', page, flags=re.S)
+    """The page's ``<figure>`` elements, each with its ids renamed in order of appearance (the
+    ids are salted per figure, by a per-process count at the baseline, so they differ between
+    runs without changing what is drawn)."""
+    out = []
+    for fig in re.findall(r'<figure class="plot".*?</figure>', page, flags=re.S):
+        names: dict[str, str] = {}
+        for name in re.findall(r'\bid="([^"]+)"', fig):
+            names.setdefault(name, f"id{len(names)}")
+        ref = re.compile(r'(\bid="|href="#|url\(#)([^")]+)')
+        out.append(ref.sub(lambda m: m.group(1) + names.get(m.group(2), m.group(2)), fig))
+    return out
 
 
 def look(page_a: str, page_b: str) -> str:
@@ -145,7 +154,7 @@ def look(page_a: str, page_b: str) -> str:
     footer = re.compile(r"in [0-9.]+ s\.</p>")
     same_page = footer.sub("", page_a) == footer.sub("", page_b)
     if not differ:
-        return (f"all {len(a)} figures byte-identical (worst pixel difference 0)"
+        return (f"all {len(a)} figures identical, SVG text but for its ids (worst pixel difference 0)"
                 + ("; the whole page identical but for its timing" if same_page else ""))
     try:
         import io

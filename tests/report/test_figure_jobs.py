@@ -59,3 +59,25 @@ def test_a_drawing_error_is_reported_with_its_location():
     assert failure == JobFailure("a DMO table needs a 'step' column (3 rows)", "DMO table", "results/dmo.csv")
     with pytest.raises(ValueError, match="step"):
         run_job(FigureJob(_bad_table, (3,)))
+
+
+def test_a_script_without_main_guard_is_not_run_again_by_the_workers(tmp_path):
+    """Spawned workers run nothing of the caller's main module: a script with no ``if __name__
+    == "__main__":`` guard that renders through workers runs once (it counts its runs)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    marker = tmp_path / "runs.txt"
+    script = tmp_path / "unguarded.py"
+    script.write_text(
+        "from workbench.report.figure_jobs import FigureJob, FigureRenderer\n"
+        "from workbench.report.spec_windows import level_bar\n"
+        f"open({str(marker)!r}, 'a').write('run\\n')\n"
+        "with FigureRenderer(workers=1) as renderer:\n"
+        "    out = renderer.render([FigureJob(level_bar, (0.1 * k, 'x'), salt=f'f{k}') for k in range(16)])\n"
+        "assert len(out) == 16\n")
+    root = Path(__file__).resolve().parents[2]
+    subprocess.run([sys.executable, str(script)], check=True, cwd=tmp_path, timeout=120,
+                   env={**__import__("os").environ, "PYTHONPATH": str(root)})
+    assert marker.read_text().splitlines() == ["run"]

@@ -13,6 +13,10 @@ own CONDUIT-style figure); per axis the broken-loop Bode, Nichols charts over th
 and the structural range with their exclusion zones, the command response against the command
 model, step responses with the command model and the disturbance response; strain responses to
 turbulence; the DMO figures when the directory holds ``dmo.csv``.
+
+The page is assembled from figure jobs (:mod:`workbench.report.figure_jobs`) salted by their
+order in the page, drawn by worker processes when there are idle CPUs (they start before the
+result is collected) and in this process otherwise: the same bytes either way.
 """
 from __future__ import annotations
 
