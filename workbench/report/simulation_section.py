@@ -15,7 +15,7 @@ import json
 from pathlib import Path
 from typing import Sequence
 
-from workbench.report import plots as P
+from workbench.report.inline_figures import to_html
 from workbench.report.simulation_figures import autospectra_figure, time_history_figure
 from workbench.simulation.simulation_files import read_simulation
 
@@ -78,10 +78,11 @@ def simulation_section(directories: Sequence) -> str:
         return ""
     runs = simulation_runs(directories)
     pairs = [(label, result) for label, result, _ in runs]
-    figures = [P.to_html(time_history_figure(pairs), alt="Simulation time histories")]
+    # salts fixed by position in the section: the same page bytes in any process
+    figures = [to_html(time_history_figure(pairs), salt="simulation-history", alt="Simulation time histories")]
     spectra = autospectra_figure(pairs)
     if spectra is not None:
-        figures.append(P.to_html(spectra, alt="Simulation autospectra"))
+        figures.append(to_html(spectra, salt="simulation-spectra", alt="Simulation autospectra"))
     head = ("<tr><th>Run</th><th>Duration (s)</th><th>Controller</th><th>Turbulence seed</th>"
             "<th>At the limits</th><th>Pilot cut-off (0-10 rad/s area)</th><th>Strain band RMS</th></tr>")
     body = "".join(
