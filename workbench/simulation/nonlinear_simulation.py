@@ -1,0 +1,321 @@
+"""A design's control law flown around the nonlinear aircraft from its trim (``--nonlinear``).
+
+:class:`NonlinearClosedLoopSimulation` closes the same loop as
+:class:`~workbench.simulation.closed_loop_simulation.ClosedLoopSimulation` around the nonlinear
+CasADi aircraft (:class:`~workbench.aircraft.assembly.Aircraft`, the model the design's linear
+plant was trimmed and linearized from, ``plant: {aircraft: ...}``) and integrates everything as
+one index-1 DAE with IDAS:
+
+* **aircraft**: ``x' = z``, ``f(z, x, u, Omega t) = 0`` (:mod:`workbench.aircraft.simulate`),
+  from the trim state at azimuth 0;
+* **plant inputs**: algebraic unknowns ``u = u_trim + du``, ``du`` the linear plant's input
+  deviations in its own names and units (the linear model's inputs *are* the aircraft's,
+  :func:`~workbench.aircraft.linearize.linearize`): each axis' actuator position (or its command
+  without actuator dynamics), each nacelle loop's torque;
+* **sensors**: the aircraft's outputs less their trim value ``y0`` (the mean over the trim's
+  azimuths, the constant Fourier term the linear outputs are deviations from; the linear
+  outputs are the aircraft's own outputs, not multi-blade coordinates, so no transform is
+  needed); the rotor's periodic content stays in them, as a real sensor would see it;
+* **controller**: the design's exported continuous control law
+  (:meth:`Architecture.control_law`) as differential states, the nacelle loops
+  (:class:`~workbench.control.blocks.NacelleController`) likewise;
+* **actuators** (:class:`~workbench.control.blocks.Actuator`) with their limits about trim, as
+  in the linear simulation: rate saturation holds the rate while the linear law pushes outward;
+  at a position stop the position is held and the rate bled to zero with
+  :data:`STOP_TIME_CONSTANT` (the linear simulation sets it to zero at once). The switches are
+  right-hand sides that change form (``if_else``); IDAS finds them by its error test, without
+  event location, so a switch time is as accurate as the tolerances.
+
+Why one DAE and not the aircraft stepped between controller samples: every IDAS restart starts
+again at order 1 with tiny steps (0.01 s of LCTR2 flight: 23 steps, 0.5 s from a restart; 3.5
+steps, 0.035 s in a running integration), so a restart per 1 ms step would cost ~20x the
+integration. Sticks enter as a parametric linear interpolant on the same 1 ms grid the linear
+simulation samples them on, so one integrator (its ~10 s symbolic Jacobian) serves every run of
+one grid. Turbulence and a sampled controller are not flown here (the linear simulation has
+them).
+
+Outputs are recorded as deviations from ``y0`` under the linear simulation's names, so the
+files, plots and comparisons take either record.
+"""
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING
+
+import casadi as ca
+import numpy as np
+
+from workbench.aircraft.aircraft_data import load_aircraft
+from workbench.aircraft.simulate import IDAS_OPTIONS
+from workbench.aircraft.trim import trim, trim_condition
+from workbench.errors import ConfigError, ModelError
+from workbench.simulation.closed_loop_simulation import MAX_STEP, ClosedLoopSimulation, SimulationResult, time_grid
+from workbench.simulation.stick_inputs import StickTrace
+
+if TYPE_CHECKING:
+    from workbench.aircraft.assembly import Aircraft
+    from workbench.aircraft.linearize import OperatingPoint
+    from workbench.control.architecture import Architecture
+
+__all__ = ["NonlinearClosedLoopSimulation", "trimmed_aircraft", "STOP_TIME_CONSTANT", "RTOL", "ATOL"]
+
+#: s: time constant with which a position stop bleeds the actuator's rate state to zero.
+STOP_TIME_CONSTANT = 1e-3
+#: IDAS tolerances of the closed loop (the error test on the differential states only).
+RTOL, ATOL = 1e-6, 1e-8
+
+
+def trimmed_aircraft(plant_source) -> tuple["Aircraft", "OperatingPoint"]:
+    """The aircraft a design's plant was linearized from, and its trim at the plant's condition.
+
+    Parameters
+    ----------
+    plant_source : PlantSource
+        A design's ``plant:`` section (``design.file.plant``).
+
+    Raises
+    ------
+    ConfigError
+        The plant is a stored linear model (no aircraft to fly); or what loading and trimming raise.
+    """
+    if plant_source.aircraft is None:
+        raise ConfigError("--nonlinear needs a plant given as an aircraft model (plant.aircraft); this "
+                          "design's plant is a stored linear model", plant_source.where)
+    aircraft = load_aircraft(plant_source.aircraft)
+    cond = dict(plant_source.condition)
+    nacelles = {str(k): float(v) for k, v in (cond.pop("nacelle_deg", {}) or {}).items()}
+    result = trim(aircraft, trim_condition(aircraft, nacelle_deg=nacelles or None,
+                                           **{k: float(v) for k, v in cond.items()}))
+    return aircraft, result.point
+
+
+class NonlinearClosedLoopSimulation:
+    """The control law of a design closed around the nonlinear aircraft (module docstring).
+
+    Parameters
+    ----------
+    architecture : Architecture
+    gains : array_like
+        Free gains.
+    aircraft : Aircraft
+        The model the architecture's plant is the linearization of.
+    point : OperatingPoint
+        Its trim (the start, ``u_trim`` and ``y0``).
+    rtol, atol : float
+        IDAS tolerances.
+    position_limits : bool
+        False ignores the actuators' position limits.
+
+    Raises
+    ------
+    ConfigError
+        A plant input or sensor of the design that the aircraft does not have.
+    """
+
+    def __init__(self, architecture: "Architecture", gains, aircraft: "Aircraft", point: "OperatingPoint",
+                 rtol: float = RTOL, atol: float = ATOL, position_limits: bool = True):
+        self.architecture, self.aircraft, self.point = architecture, aircraft, point
+        self.rtol, self.atol = rtol, atol
+        #: The linear loop at the same gains: stick axes, actuators and units are its.
+        self.linear = ClosedLoopSimulation(architecture, gains, position_limits=position_limits)
+        self.gains = self.linear.gains
+        self.stick_axes = self.linear.stick_axes
+        self.law = architecture.control_law(self.gains)
+        bare = architecture.bare_plant
+        missing = [s for s in (*bare.inputs, *bare.outputs) if s not in (*aircraft.inputs, *aircraft.outputs)]
+        if missing:
+            raise ConfigError(f"the aircraft model has no signal {missing[0]!r} of the design's linear plant",
+                              architecture.source)
+        self.u_trim = np.asarray(point.u, dtype=float)
+        self.y_trim = np.mean([np.array(aircraft.output(point.xdot[j], point.x[j], point.u, psi)).ravel()
+                               for j, psi in enumerate(point.psi)], axis=0)
+        self._integrators: dict = {}
+        self.build_seconds = 0.0
+        self._build_dae(position_limits)
+
+    # ------------------------------------------------------------------ the DAE
+    def _build_dae(self, position_limits: bool) -> None:
+        ac, arch, law = self.aircraft, self.architecture, self.law
+        n, m = len(ac.states), len(ac.inputs)
+        x, z, u = ca.SX.sym("x", n), ca.SX.sym("z", n), ca.SX.sym("u", m)
+        t = ca.SX.sym("t")
+        sticks = ca.SX.sym("sticks", len(self.stick_axes))   # replaced by the interpolant per grid
+        y = ac.output(z, x, u, ca.DM(ac.azimuths(1.0)) * t) - ca.DM(self.y_trim)
+        out = {o: y[i] for i, o in enumerate(ac.outputs)}
+        v = ca.vertcat(*[sticks[self.stick_axes.index(s.partition("/")[0])] if s.endswith("/stick")
+                         else out[s.partition(":")[2]] for s in law.inputs])
+        xl = ca.SX.sym("xl", law.n_states)
+        ucmd = ca.mtimes(ca.DM(law.C), xl) + ca.mtimes(ca.DM(law.D), v)
+        rates = [ca.mtimes(ca.DM(law.A), xl) + ca.mtimes(ca.DM(law.B), v)]
+        states, du, signals = [xl], {}, {}
+        for k, (a, ax) in enumerate(arch.realised_axes.items()):
+            cmd = ucmd[list(law.outputs).index(f"{a}/ucmd")]
+            signals[f"{a}/ucmd"] = cmd
+            if ax.actuator is None:
+                du[ax.actuator_input] = signals[f"{a}/actuator"] = cmd
+                continue
+            act = ax.actuator
+            pr = ca.SX.sym(f"act{k}", 2)
+            states.append(pr)
+            rates.append(_limited_actuator(pr[0], pr[1], cmd, act.natural_frequency, act.damping,
+                                           act.position_limit if position_limits else None, act.rate_limit))
+            du[ax.actuator_input] = signals[f"{a}/actuator"] = pr[0]
+            signals[f"{a}/actuator_rate"] = pr[1]
+        for i, nd in enumerate(arch.definition.nacelles):
+            nc = nd.controller.model()
+            xn = ca.SX.sym(f"nacelle{i}", nc.n_states)
+            w = ca.vertcat(du.get(nd.command or f"{nd.torque}/angle_cmd", 0.0), out[nd.angle], out[nd.rate])
+            states.append(xn)
+            rates.append(ca.mtimes(ca.DM(nc.A), xn) + ca.mtimes(ca.DM(nc.B), w))
+            du[nd.torque] = (ca.mtimes(ca.DM(nc.C), xn) + ca.mtimes(ca.DM(nc.D), w))[0]
+        commands = {nd.command or f"{nd.torque}/angle_cmd" for nd in arch.definition.nacelles}
+        unknown = [s for s in du if s not in ac.inputs and s not in commands]
+        if unknown:
+            raise ConfigError(f"the design drives {unknown[0]!r}, not an input of the aircraft model", arch.source)
+        demanded = ca.vertcat(*[self.u_trim[j] + du.get(name, 0.0) for j, name in enumerate(ac.inputs)])
+        xs = ca.vertcat(*states)
+        self._n_loop = xs.numel()
+        for a in self.stick_axes:
+            signals[f"{a}/stick"] = sticks[self.stick_axes.index(a)]
+        # the loop's signals and the aircraft's outputs at (t, x, z, u) for the record
+        self._record_names = list(signals) + list(ac.outputs)
+        self._parts = dict(x=x, z=z, u=u, t=t, xs=xs, sticks=sticks,
+                           ode=ca.vertcat(z, *rates), alg=ca.vertcat(ac.residual(z, x, u, ca.DM(ac.azimuths(1.0)) * t),
+                                                                     u - demanded),
+                           record=ca.vertcat(*signals.values(), y))
+
+    def _integrator(self, grid: np.ndarray, stick_grid: np.ndarray) -> tuple[ca.Function, ca.Function]:
+        """IDAS over ``grid`` (output times) with the sticks interpolated on ``stick_grid``."""
+        key = (grid.size, float(grid[-1]), stick_grid.size, float(stick_grid[-1]))
+        if key in self._integrators:
+            return self._integrators[key]
+        started = time.perf_counter()
+        P = self._parts
+        k = len(self.stick_axes)
+        values = ca.SX.sym("stick_values", k * stick_grid.size)
+        if k:
+            lookup = ca.interpolant("sticks", "linear", [stick_grid.tolist()], k)
+            held = ca.fmin(ca.fmax(P["t"], stick_grid[0]), stick_grid[-1])
+            stick_now = lookup(held, values)
+        else:
+            stick_now = ca.SX(0, 1)
+        sub = lambda e: ca.substitute(e, P["sticks"], stick_now) if k else e
+        dae = {"x": ca.vertcat(P["x"], P["xs"]), "z": ca.vertcat(P["z"], P["u"]), "p": values, "t": P["t"],
+               "ode": sub(P["ode"]), "alg": sub(P["alg"])}
+        opts = {**IDAS_OPTIONS, "abstol": self.atol, "reltol": self.rtol, "max_num_steps": 100000}
+        integrator = ca.integrator("closed_loop", "idas", dae, 0.0, grid[1:].tolist(), opts)
+        record = ca.Function("record", [P["t"], dae["x"], dae["z"], values], [sub(P["record"])])
+        self.build_seconds = time.perf_counter() - started
+        self._integrators[key] = (integrator, record)
+        return integrator, record
+
+    # ------------------------------------------------------------------ running
+    def run(self, sticks: StickTrace | None = None, duration: float = 10.0, output_rate: float = 100.0,
+            max_step: float = MAX_STEP) -> SimulationResult:
+        """Fly the loop from trim.
+
+        Parameters
+        ----------
+        sticks : StickTrace, optional
+            Pilot inputs (in); None: none (the trim's own drift).
+        duration : float
+            s.
+        output_rate : float
+            Hz of the recorded samples (IDAS's output grid; its steps are its own).
+        max_step : float
+            Spacing of the stick samples the interpolant passes through, s.
+
+        Returns
+        -------
+        SimulationResult
+            As the linear simulation's; plant outputs are deviations from their trim value;
+            ``metadata`` adds the plant (``nonlinear``), the tolerances, the IDAS statistics and
+            the wall times (``integration_seconds``, ``build_seconds``).
+
+        Raises
+        ------
+        ConfigError
+            A stick of an axis without a command model, a bad grid.
+        ModelError
+            IDAS failed (with the time reached).
+        """
+        sticks = sticks or StickTrace(np.array([0.0, 1.0]), {}, "none")
+        unknown = [a for a in sticks.values if a not in self.stick_axes]
+        if unknown:
+            raise ConfigError(f"axis {unknown[0]!r} takes no stick (axes with a command model: "
+                              f"{', '.join(self.stick_axes)})", sticks.source or "sticks")
+        h, out_sub, _, n_out = time_grid(duration, output_rate, None, max_step)
+        grid = np.arange(n_out) * h * out_sub
+        stick_grid = np.arange((n_out - 1) * out_sub + 1) * h
+        integrator, record = self._integrator(grid, stick_grid)
+        # the interpolant's values: sample-major, the axes fastest
+        values = np.column_stack([sticks.sample(a, stick_grid) for a in self.stick_axes]).ravel() \
+            if self.stick_axes else np.zeros(0)
+        x0 = np.concatenate([self.point.x[0], np.zeros(self._n_loop)])
+        z0 = np.concatenate([self.point.xdot[0], self.u_trim])
+        started = time.perf_counter()
+        try:
+            sol = integrator(x0=x0, z0=z0, p=values)
+        except RuntimeError as exc:
+            raise ModelError(f"IDAS failed in the nonlinear closed loop ({exc})", self.aircraft.source) from None
+        seconds = time.perf_counter() - started
+        X = np.column_stack([x0, np.array(sol["xf"])])
+        Z = np.column_stack([z0, np.array(sol["zf"])])
+        rows = np.array([np.array(record(grid[j], X[:, j], Z[:, j], values)).ravel() for j in range(grid.size)])
+        stats = {k: int(v) for k, v in integrator.stats().items() if k in ("nsteps", "netfails", "nlinsetups", "nfevals")}
+        return self._result(grid, rows, sticks, h, seconds, stats)
+
+    def _result(self, grid, rows, sticks, h, seconds, stats) -> SimulationResult:
+        cols = dict(zip(self._record_names, rows.T))
+        arch, lin = self.architecture, self.linear.model
+        signals = {f"{a}/stick": cols[f"{a}/stick"] for a in self.stick_axes}
+        for a, ax in arch.realised_axes.items():
+            for s in ("ucmd", "actuator", "actuator_rate"):
+                if f"{a}/{s}" in cols:
+                    signals[f"{a}/{s}"] = cols[f"{a}/{s}"]
+            signals[f"{a}/response"] = sum(w * cols[o] for o, w in ax.response.items())
+        for o in lin.outputs:
+            name = o.partition(":")[2] if o.startswith("strain:") else o
+            if o not in signals and name in cols:
+                signals[o] = cols[name]
+        units = {k: v for k, v in lin.units.items() if k in signals}
+        saturation, modes = {}, {}
+        dt = float(grid[1] - grid[0])
+        for act in self.linear.actuators:
+            if not act.limited:
+                continue
+            p, r = signals[f"{act.name}/actuator"], signals[f"{act.name}/actuator_rate"]
+            mode = np.zeros(grid.size, dtype=np.int8)
+            if act.rate_limit is not None:
+                mode[np.abs(r) >= act.rate_limit * (1 - 1e-6)] = 1
+            if act.position_limit is not None:
+                mode[np.abs(p) >= act.position_limit * (1 - 1e-6)] = 2
+            modes[act.name] = (mode * np.where(mode == 2, np.sign(p), np.sign(r))).astype(np.int8)
+            saturation[act.name] = {"rate_s": float(np.sum(mode[:-1] == 1) * dt),
+                                    "position_s": float(np.sum(mode[:-1] == 2) * dt)}
+        meta = {"design": arch.name, "gains": arch.gain_table.as_dict(self.gains), "duration_s": float(grid[-1]),
+                "output_rate_hz": 1.0 / dt, "internal_step_s": h, "controller": "continuous",
+                "plant": f"nonlinear aircraft {self.aircraft.source} from trim (IDAS)",
+                "idas": {"rtol": self.rtol, "atol": self.atol, **stats},
+                "integration_seconds": seconds, "build_seconds": self.build_seconds,
+                "saturation_resolution_s": dt, "sticks": sticks.source, "turbulence_seed": None,
+                "turbulence_scale": 0.0, "actuator_limits": arch.actuator_limits(),
+                "position_limits_applied": self.linear.position_limits,
+                "outputs": "deviations from the trim value (mean over the trim azimuths)"}
+        return SimulationResult(grid, signals, units, saturation, modes, meta)
+
+
+def _limited_actuator(p, r, cmd, w: float, zeta: float, position_limit: float | None, rate_limit: float | None):
+    """``(p', r')`` of a second-order actuator with its position and rate held at their limits."""
+    r_lin = w ** 2 * (cmd - p) - 2 * zeta * w * r
+    r_dot, p_dot = r_lin, r
+    if rate_limit is not None:
+        R = float(rate_limit)
+        r_dot = ca.if_else(ca.logic_or(ca.logic_and(r >= R, r_lin > 0), ca.logic_and(r <= -R, r_lin < 0)), 0.0, r_dot)
+    if position_limit is not None:
+        P = float(position_limit)
+        stopped = ca.logic_or(ca.logic_and(p >= P, cmd >= P), ca.logic_and(p <= -P, cmd <= -P))
+        r_dot = ca.if_else(stopped, -r / STOP_TIME_CONSTANT, r_dot)
+        p_dot = ca.if_else(ca.logic_or(ca.logic_and(p >= P, r > 0), ca.logic_and(p <= -P, r < 0)), 0.0, r)
+    return ca.vertcat(p_dot, r_dot)
+
