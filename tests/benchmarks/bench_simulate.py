@@ -8,10 +8,14 @@ active. Measured side by side in one run (best of ``--repeat``, wall-clock):
   step, limits checked) — the target is under 10 s on the 2-core machine;
 * ``lsim``: ``scipy.signal.lsim`` of the same closed loop and inputs on the 1 ms grid (linear,
   no limits; the yardstick), printed as the ratio simulate / lsim;
-* ``sampled``: the same run with the controller sampled at 100 Hz (Tustin law, ZOH).
+* ``sampled``: the same run with the controller sampled at 100 Hz (Tustin law, ZOH);
+* ``nonlinear``: ``--nonlinear-duration`` s (default 10; 0 skips) of the control law around the
+  nonlinear aircraft (:class:`NonlinearClosedLoopSimulation`, IDAS, rtol 1e-6) after a 0.05 in
+  roll step, once (the trim, the integrator's build and the integration timed apart), printed
+  beside the linear simulation of the same input and duration.
 
 Run from the repository root: ``OPENBLAS_NUM_THREADS=1 python -m tests.benchmarks.bench_simulate
-[--repeat N] [--duration S]``.
+[--repeat N] [--duration S] [--nonlinear-duration S]``.
 """
 from __future__ import annotations
 
@@ -23,7 +27,8 @@ import numpy as np
 import scipy.signal
 
 from workbench.design import load_design
-from workbench.simulation import ClosedLoopSimulation, StickTrace, turbulence_noise
+from workbench.simulation import ClosedLoopSimulation, StickTrace, step_input, turbulence_noise
+from workbench.simulation.nonlinear_simulation import NonlinearClosedLoopSimulation, trimmed_aircraft
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -41,6 +46,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--nonlinear-duration", type=float, default=10.0)
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     design = load_design(ROOT / "designs" / "lctr_acah_full.yaml")
@@ -65,6 +71,24 @@ def main(argv=None):
     print(f"sampled   {t_smp:7.2f} s   (controller at 100 Hz, Tustin + ZOH)")
     print(f"ratio simulate / lsim = {t_sim / t_lsim:.2f}; target simulate < 10 s: "
           f"{'met' if t_sim < 10 else 'NOT met'}")
+    if args.nonlinear_duration > 0:
+        _nonlinear(design, args.nonlinear_duration)
+
+
+def _nonlinear(design, duration: float) -> None:
+    """The nonlinear closed loop's cost, stated (no target: the issue asks for the time)."""
+    t0 = time.perf_counter()
+    aircraft, point = trimmed_aircraft(design.file.plant)
+    t_trim = time.perf_counter() - t0
+    arch, g = design.architecture, design.initial_gains
+    nl = NonlinearClosedLoopSimulation(arch, g, aircraft, point)
+    step = step_input("roll", 0.05)
+    res = nl.run(step, duration)
+    t_lin, _ = _best(lambda: nl.linear.run(step, duration), 1)
+    m = res.metadata
+    print(f"nonlinear {m['integration_seconds']:7.2f} s   ({duration:g} s at 100 Hz, 0.05 in roll step; IDAS "
+          f"{m['idas']}); trim {t_trim:.1f} s, integrator build {m['build_seconds']:.1f} s")
+    print(f"ratio nonlinear / linear simulate ({duration:g} s) = {m['integration_seconds'] / t_lin:.0f}")
 
 
 if __name__ == "__main__":

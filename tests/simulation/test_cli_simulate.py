@@ -26,7 +26,8 @@ def test_step_run_writes_the_records(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv,message", [
-    (["--nonlinear"], "--nonlinear is not available"),
+    (["--nonlinear"], "--nonlinear needs a plant given as an aircraft model"),
+    (["--nonlinear", "--rate", "50"], "--nonlinear flies the continuous controller without turbulence"),
     (["--step", "roll"], "takes no stick"),
     (["--step", "heave=x"], "amplitude must be a number"),
     (["--duration", "-1"], "--duration must be positive"),

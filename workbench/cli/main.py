@@ -234,21 +234,22 @@ def _cmd_simulate(args) -> int:
     from workbench.report.simulation_figures import write_simulation_figures
     from workbench.simulation.simulation_files import simulate_design
 
-    if args.nonlinear:
-        raise WorkbenchError("--nonlinear is not available yet: the simulation closes the loop around "
-                             "the design's linear plant", "command line")
     for flag, value in (("--duration", args.duration), ("--rate", args.rate), ("--output-rate", args.output_rate)):
         if value is not None and not value > 0:
             raise WorkbenchError(f"{flag} must be positive, got {value:g}", "command line")
     gains = ([args.gains] if args.gains else []) + list(args.compare or []) or None
     runs, written = simulate_design(args.design, args.out, gains=gains, input_csv=args.input, step=args.step,
                                     turbulence_seed=args.turbulence, duration=args.duration,
-                                    output_rate=args.output_rate, controller_rate=args.rate)
+                                    output_rate=args.output_rate, controller_rate=args.rate,
+                                    nonlinear=args.nonlinear)
     written += write_simulation_figures(runs, args.out)
     for label, result in runs:
         sat = ", ".join(f"{a} {v['rate_s']:.2f} s rate / {v['position_s']:.2f} s position"
                         for a, v in result.saturation.items())
         print(f"{label}: {result.time[-1]:g} s; at the limits: {sat or 'no limited actuator'}")
+        if "integration_seconds" in result.metadata:
+            print(f"{label}: nonlinear aircraft, IDAS {result.metadata['integration_seconds']:.1f} s "
+                  f"(+ {result.metadata['build_seconds']:.1f} s building the integrator)")
     for path in written:
         print(path)
     return 0
@@ -501,8 +502,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="sample the controller at HZ (the exported Tustin law, zero-order hold on its output); "
                         "default continuous")
     p.add_argument("--output-rate", type=float, metavar="HZ", default=100.0, help="recorded samples per s (100)")
-    p.add_argument("--nonlinear", action="store_true", help="close the loop around the nonlinear aircraft "
-                                                           "(not available yet)")
+    p.add_argument("--nonlinear", action="store_true",
+                   help="close the control law around the nonlinear aircraft of plant.aircraft, from its trim "
+                        "(IDAS; continuous controller, no turbulence)")
     p.add_argument("--out", metavar="DIR", required=True, help="folder for the records and figures")
     p.set_defaults(func=_cmd_simulate)
 

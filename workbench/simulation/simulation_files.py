@@ -32,6 +32,7 @@ from workbench.config import atomic_write, check_writable
 from workbench.design.design import load_design
 from workbench.errors import ConfigError
 from workbench.simulation.closed_loop_simulation import MAX_STEP, ClosedLoopSimulation, SimulationResult
+from workbench.simulation.nonlinear_simulation import NonlinearClosedLoopSimulation, trimmed_aircraft
 from workbench.simulation.spectra import CUTOFF_UPPER_FREQUENCY, autospectrum, band_rms, pilot_cutoff
 from workbench.simulation.stick_inputs import StickTrace, read_stick_csv, step_input
 from workbench.simulation.turbulence import rms_relative_error
@@ -185,7 +186,7 @@ def _parse_step(text: str, axes) -> StickTrace:
 
 def simulate_design(design_path, out_dir, gains: Sequence | None = None, input_csv=None, step: str | None = None,
                     turbulence_seed: int | None = None, duration: float | None = None, output_rate: float = 100.0,
-                    controller_rate: float | None = None, max_step: float = MAX_STEP):
+                    controller_rate: float | None = None, max_step: float = MAX_STEP, nonlinear: bool = False):
     """Fly a design at one or more gain sets with identical inputs and write the records.
 
     Parameters
@@ -209,6 +210,10 @@ def simulate_design(design_path, out_dir, gains: Sequence | None = None, input_c
         Hz (controller_rate None: continuous controller).
     max_step : float
         Largest internal step, s.
+    nonlinear : bool
+        Fly the control law around the nonlinear aircraft the plant was linearized from
+        (:mod:`workbench.simulation.nonlinear_simulation`; continuous controller, no turbulence),
+        trimmed once for every gain set.
 
     Returns
     -------
@@ -223,7 +228,11 @@ def simulate_design(design_path, out_dir, gains: Sequence | None = None, input_c
     out_dir = check_writable(out_dir, folder=True)
     if input_csv is not None and step is not None:
         raise ConfigError("give either --input or --step, not both", "command line")
+    if nonlinear and (turbulence_seed is not None or controller_rate is not None):
+        raise ConfigError("--nonlinear flies the continuous controller without turbulence: drop "
+                          f"{'--turbulence' if turbulence_seed is not None else '--rate'}", "command line")
     design = load_design(design_path)
+    aircraft = trimmed_aircraft(design.file.plant) if nonlinear else None
     arch = design.architecture
     sticks = {a: ax.stick for a, ax in arch.realised_axes.items() if ax.command_model is not None}
     trace = None
@@ -238,8 +247,11 @@ def simulate_design(design_path, out_dir, gains: Sequence | None = None, input_c
     runs, written = [], []
     for label, g in zip(labels, gain_sets):
         free = design.initial_gains if g is None else design.gains_from_file(g)
-        sim = ClosedLoopSimulation(arch, free, controller_rate)
-        result = sim.run(trace, duration, output_rate, turbulence_seed, max_step=max_step)
+        if nonlinear:
+            result = NonlinearClosedLoopSimulation(arch, free, *aircraft).run(trace, duration, output_rate, max_step)
+        else:
+            sim = ClosedLoopSimulation(arch, free, controller_rate)
+            result = sim.run(trace, duration, output_rate, turbulence_seed, max_step=max_step)
         result.metadata["gains_file"] = None if g is None else str(g)
         spectra = spectra_summary(result, design, turbulence_seed is not None)
         written += write_simulation(result, out_dir / label if label else out_dir, {"spectra": spectra})
