@@ -57,7 +57,7 @@ if TYPE_CHECKING:
     from workbench.aircraft.linearize import OperatingPoint
     from workbench.control.architecture import Architecture
 
-__all__ = ["NonlinearClosedLoopSimulation", "trimmed_aircraft", "STOP_TIME_CONSTANT", "RTOL", "ATOL"]
+__all__ = ["NonlinearClosedLoopSimulation", "trimmed_aircraft", "limited_actuator_rates", "STOP_TIME_CONSTANT", "RTOL", "ATOL"]
 
 #: s: time constant with which a position stop bleeds the actuator's rate state to zero.
 STOP_TIME_CONSTANT = 1e-3
@@ -157,7 +157,7 @@ class NonlinearClosedLoopSimulation:
             act = ax.actuator
             pr = ca.SX.sym(f"act{k}", 2)
             states.append(pr)
-            rates.append(_limited_actuator(pr[0], pr[1], cmd, act.natural_frequency, act.damping,
+            rates.append(limited_actuator_rates(pr[0], pr[1], cmd, act.natural_frequency, act.damping,
                                            act.position_limit if position_limits else None, act.rate_limit))
             du[ax.actuator_input] = signals[f"{a}/actuator"] = pr[0]
             signals[f"{a}/actuator_rate"] = pr[1]
@@ -305,8 +305,27 @@ class NonlinearClosedLoopSimulation:
         return SimulationResult(grid, signals, units, saturation, modes, meta)
 
 
-def _limited_actuator(p, r, cmd, w: float, zeta: float, position_limit: float | None, rate_limit: float | None):
-    """``(p', r')`` of a second-order actuator with its position and rate held at their limits."""
+def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: float | None, rate_limit: float | None):
+    """``(p', r')`` of a second-order actuator with its position and rate held at their limits.
+
+    Parameters
+    ----------
+    p, r, cmd : casadi.SX
+        Position (actuator units), rate (units/s) and command (units).
+    w : float
+        Natural frequency, rad/s.
+    zeta : float
+        Damping ratio.
+    position_limit, rate_limit : float or None
+        ``+-`` limits (units, units/s); None: unlimited.
+
+    Returns
+    -------
+    casadi.SX (2,)
+        The linear law ``p' = r``, ``r' = w^2 (cmd - p) - 2 zeta w r`` where no limit acts; the rate
+        held (``r' = 0``) at its limit while the law pushes outward; at a position limit with the
+        command outside it ``p' = 0`` and ``r' = -r / STOP_TIME_CONSTANT`` (module docstring).
+    """
     r_lin = w ** 2 * (cmd - p) - 2 * zeta * w * r
     r_dot, p_dot = r_lin, r
     if rate_limit is not None:
