@@ -12,7 +12,8 @@ active. Measured side by side in one run (best of ``--repeat``, wall-clock):
 * ``nonlinear``: ``--nonlinear-duration`` s (default 10; 0 skips) of the control law around the
   nonlinear aircraft (:class:`NonlinearClosedLoopSimulation`, IDAS, rtol 1e-6) after a 0.05 in
   roll step, once (the trim, the integrator's build and the integration timed apart), printed
-  beside the linear simulation of the same input and duration.
+  beside the linear simulation of the same input and duration; then a 2 in roll step, whose
+  peaks are printed for both plants (where they part).
 
 Run from the repository root: ``OPENBLAS_NUM_THREADS=1 python -m tests.benchmarks.bench_simulate
 [--repeat N] [--duration S] [--nonlinear-duration S]``.
@@ -31,6 +32,8 @@ from workbench.simulation import ClosedLoopSimulation, StickTrace, step_input, t
 from workbench.simulation.nonlinear_simulation import NonlinearClosedLoopSimulation, trimmed_aircraft
 
 ROOT = Path(__file__).resolve().parents[2]
+#: in: the large roll step of the nonlinear comparison (8 s of it stays flyable; see the report).
+LARGE_ROLL_STEP = 2.0
 
 
 def _best(fn, repeat):
@@ -89,6 +92,13 @@ def _nonlinear(design, duration: float) -> None:
     print(f"nonlinear {m['integration_seconds']:7.2f} s   ({duration:g} s at 100 Hz, 0.05 in roll step; IDAS "
           f"{m['idas']}); trim {t_trim:.1f} s, integrator build {m['build_seconds']:.1f} s")
     print(f"ratio nonlinear / linear simulate ({duration:g} s) = {m['integration_seconds'] / t_lin:.0f}")
+    # a large step: where the two part (shown, not asserted)
+    big = step_input("roll", LARGE_ROLL_STEP)
+    res, lin = nl.run(big, duration), nl.linear.run(big, duration)
+    print(f"roll step {LARGE_ROLL_STEP:g} in, peaks nonlinear / linear (IDAS {res.metadata['integration_seconds']:.1f} s; "
+          f"at the limits: {res.saturation}):")
+    for s in ("phi", "p", "r", "theta", "hdot", "roll/actuator", "roll/actuator_rate", "strain_root_beam_wing_right"):
+        print(f"  {s:30s} {np.abs(res.signals[s]).max():10.4g} {np.abs(lin.signals[s]).max():10.4g}")
 
 
 if __name__ == "__main__":

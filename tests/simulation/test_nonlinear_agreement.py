@@ -4,7 +4,7 @@ order the aircraft's mirror symmetry predicts.
 Contract: ``designs/lctr_acah_full.yaml``'s control law closed around the nonlinear LCTR2
 (:class:`NonlinearClosedLoopSimulation`, from the hover trim) and around its linearization
 (:class:`ClosedLoopSimulation`, the plant the design was tuned on), 4 s after a roll step of
-``a`` = 0.05 and 0.1 in. The linear plant is the constant Fourier term of a periodic system, so
+``a`` = 0.1 and 0.2 in. The linear plant is the constant Fourier term of a periodic system, so
 both records pass a moving average over one blade passage ``2 pi / (N_b Omega)`` (the output
 rate is chosen to hold it in a whole number of samples), which removes the rotor's periodic
 content the linear model does not have. What remains is the linearisation error:
@@ -12,12 +12,15 @@ content the linear model does not have. What remains is the linearisation error:
 * the LCTR2 is left-right symmetric, so the response of antisymmetric outputs (``phi``, ``p``,
   ``r``) and of the roll actuator to a lateral stick is odd in ``a``: their error is O(a^3),
   i.e. relative to the response O(a^2) — doubling ``a`` multiplies it by 4 (asserted within
-  [3.2, 4.8]; a wrong unit, sign or sensor mapping would be O(a) relative, a ratio of 1);
+  [3, 5.5], the O(a^4) relative term and the integration error move it: measured 4.2, 4.0, 4.7,
+  4.3; a wrong unit, sign or sensor mapping would be O(a) relative, a ratio of 1);
 * symmetric outputs (``theta``, ``hdot``) do not respond at all in the linear loop; in the
-  nonlinear one they respond at O(a^2) (ratio 4 of the absolute response, asserted likewise);
-* at ``a`` = 0.05 in the relative error is below 1e-3 for ``phi``, ``p`` and the actuator and
-  below 5e-3 for the small yaw coupling ``r`` (measured over 10 s: 7e-5, 6e-5, 6e-4, 2.3e-3),
-  far above the IDAS tolerance (rtol 1e-6) and far below the O(1) of a mapping error.
+  nonlinear one they respond at O(a^2) (ratio 4 of the absolute response, asserted likewise;
+  measured 4.00 and 4.00);
+* at ``a`` = 0.1 in the relative error is below 1e-3 (far below the O(1) of a mapping error);
+  the amplitudes are large enough for the O(a^2) relative error to stand above the IDAS
+  tolerance (rtol 1e-6: at 0.05 in over 4 s ``phi``'s error is 2e-6, and its ratio to 0.1 in
+  5.0 instead of 4).
 
 The nonlinear 4 s runs and their wall time are printed (``-s``).
 """
@@ -51,7 +54,7 @@ def test_small_roll_step_nonlinear_agrees_with_linear():
     rate = SAMPLES_PER_PASSAGE * passage_hz
     sim = NonlinearClosedLoopSimulation(design.architecture, design.initial_gains, aircraft, point)
     odd, even = {}, {}
-    for a in (0.05, 0.1):
+    for a in (0.1, 0.2):
         nl = sim.run(step_input("roll", a), 4.0, rate)
         lin = sim.linear.run(step_input("roll", a), 4.0, rate)
         print(f"nonlinear 4 s, roll {a} in: IDAS {nl.metadata['integration_seconds']:.1f} s "
@@ -62,9 +65,9 @@ def test_small_roll_step_nonlinear_agrees_with_linear():
         even[a] = {s: np.abs(f[s][0]).max() for s in EVEN}
         assert max(np.abs(f[s][1]).max() for s in EVEN) < 1e-12      # symmetric outputs: no linear response
         assert not any(v["rate_s"] or v["position_s"] for v in nl.saturation.values())
-    print("relative error at 0.05 in:", odd[0.05], "symmetric response:", even[0.05])
+    print("relative error:", odd, "symmetric response:", even)
     for s in ODD:
-        assert odd[0.05][s] < (5e-3 if s == "r" else 1e-3), s
-        assert 3.2 < odd[0.1][s] / odd[0.05][s] < 4.8, (s, odd[0.1][s] / odd[0.05][s])
+        assert odd[0.1][s] < 1e-3, s
+        assert 3.0 < odd[0.2][s] / odd[0.1][s] < 5.5, (s, odd[0.2][s] / odd[0.1][s])
     for s in EVEN:
-        assert 3.2 < even[0.1][s] / even[0.05][s] < 4.8, (s, even[0.1][s] / even[0.05][s])
+        assert 3.0 < even[0.2][s] / even[0.1][s] < 5.5, (s, even[0.2][s] / even[0.1][s])
