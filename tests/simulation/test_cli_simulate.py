@@ -48,3 +48,16 @@ def test_stick_csv_errors_are_located(tmp_path, capsys):
     bad.write_text("time,dcol\n0,1\n0.1,x\n")
     assert main(["simulate", HEAVE, "--input", str(bad), "--out", str(tmp_path / "o")]) == 2
     assert f"{bad}:3" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_nonlinear_run_writes_the_records(tmp_path, capsys):
+    """``--nonlinear`` on the full-order design: the same files, the plant and IDAS cost recorded."""
+    out = tmp_path / "nl"
+    assert main(["simulate", "designs/lctr_acah_full.yaml", "--step", "roll=0.1", "--duration", "0.5",
+                 "--nonlinear", "--out", str(out)]) == 0
+    doc = json.loads((out / "simulation.json").read_text())
+    assert doc["plant"].startswith("nonlinear aircraft") and doc["idas"]["nsteps"] > 0
+    lines = (out / "simulation.csv").read_text().splitlines()
+    assert lines[0].startswith("time,roll/stick,") and len(lines) == 2 + 51
+    assert "nonlinear aircraft, IDAS" in capsys.readouterr().out

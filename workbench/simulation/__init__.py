@@ -6,6 +6,9 @@ imported by ``report`` and ``cli`` only. Public:
 * :class:`ClosedLoopSimulation`, :class:`SimulationResult` (:mod:`.closed_loop_simulation`): a
   design's loop flown with actuator position and rate saturations, the controller continuous
   or sampled (Tustin law, zero-order hold);
+* :class:`NonlinearClosedLoopSimulation`, :func:`trimmed_aircraft`
+  (:mod:`.nonlinear_simulation`): the control law around the nonlinear aircraft from its trim,
+  one IDAS DAE (``design simulate --nonlinear``);
 * :class:`SaturatingSystem`, :class:`LimitedActuator` (:mod:`.saturating_system`): the exact
   piecewise-linear stepping;
 * :class:`StickTrace`, :func:`read_stick_csv`, :func:`step_input`, :func:`sine_input`
@@ -19,6 +22,7 @@ imported by ``report`` and ``cli`` only. Public:
   simulate`` and its records.
 """
 from workbench.simulation.closed_loop_simulation import ClosedLoopSimulation, SimulationResult
+from workbench.simulation.nonlinear_simulation import NonlinearClosedLoopSimulation, trimmed_aircraft
 from workbench.simulation.olop_onset import saturates_at, saturation_onset
 from workbench.simulation.saturating_system import LimitedActuator, SaturatingSystem
 from workbench.simulation.simulation_files import read_simulation, simulate_design
@@ -26,7 +30,7 @@ from workbench.simulation.spectra import autospectrum, band_rms, pilot_cutoff
 from workbench.simulation.stick_inputs import StickTrace, read_stick_csv, sine_input, step_input
 from workbench.simulation.turbulence import record_length, rms_relative_error, turbulence_noise
 
-__all__ = ["ClosedLoopSimulation", "SimulationResult", "LimitedActuator", "SaturatingSystem", "autospectrum",
+__all__ = ["ClosedLoopSimulation", "SimulationResult", "NonlinearClosedLoopSimulation", "trimmed_aircraft", "LimitedActuator", "SaturatingSystem", "autospectrum",
            "band_rms", "pilot_cutoff", "StickTrace", "read_stick_csv", "sine_input", "step_input", "record_length",
            "rms_relative_error", "turbulence_noise", "saturates_at", "saturation_onset", "read_simulation",
            "simulate_design"]
