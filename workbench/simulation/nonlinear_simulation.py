@@ -34,6 +34,13 @@ simulation samples them on, so one integrator (its ~10 s symbolic Jacobian) serv
 one grid. Turbulence and a sampled controller are not flown here (the linear simulation has
 them).
 
+Cost (LCTR2 full-order design, 2 shared cores, rtol 1e-6): building the integrator 6-20 s (the
+symbolic Jacobian of the residual), 10 s of flight after a 0.05 in roll step 42 s (4707 steps,
+842 Jacobians), 8 s after a 2 in roll step 57 s. Known limit: a 4 in roll step, which drives the
+actuators into their limits, had not finished 8 s after 13 CPU-minutes — the switched right-hand
+sides make IDAS cut its step at every switch, and the rotor's 4/rev content in the sensors makes
+the limits switch often; event-located switches or a smoothed saturation would be the fix.
+
 Outputs are recorded as deviations from ``y0`` under the linear simulation's names, so the
 files, plots and comparisons take either record.
 """
