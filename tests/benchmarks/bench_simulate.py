@@ -12,7 +12,7 @@ active. Measured side by side in one run (best of ``--repeat``, wall-clock):
 * ``nonlinear``: ``--nonlinear-duration`` s (default 10; 0 skips) of the control law around the
   nonlinear aircraft (:class:`NonlinearClosedLoopSimulation`, IDAS, rtol 1e-6) after a 0.05 in
   roll step, once (the trim, the integrator's build and the integration timed apart), printed
-  beside the linear simulation of the same input and duration; then a 2 in roll step, whose
+  beside the linear simulation of the same input and duration; then 8 s of a 2 in roll step, whose
   peaks are printed for both plants (where they part).
 
 Run from the repository root: ``OPENBLAS_NUM_THREADS=1 python -m tests.benchmarks.bench_simulate
@@ -32,8 +32,9 @@ from workbench.simulation import ClosedLoopSimulation, StickTrace, step_input, t
 from workbench.simulation.nonlinear_simulation import NonlinearClosedLoopSimulation, trimmed_aircraft
 
 ROOT = Path(__file__).resolve().parents[2]
-#: in: the large roll step of the nonlinear comparison (8 s of it stays flyable; see the report).
-LARGE_ROLL_STEP = 2.0
+#: in and s: the large roll step of the nonlinear comparison; IDAS fails at 8.49 s of it (the
+#: nonlinear aircraft departs: corrector convergence failure), so it is flown for 8 s.
+LARGE_ROLL_STEP, LARGE_STEP_DURATION = 2.0, 8.0
 
 
 def _best(fn, repeat):
@@ -94,8 +95,8 @@ def _nonlinear(design, duration: float) -> None:
     print(f"ratio nonlinear / linear simulate ({duration:g} s) = {m['integration_seconds'] / t_lin:.0f}")
     # a large step: where the two part (shown, not asserted)
     big = step_input("roll", LARGE_ROLL_STEP)
-    res, lin = nl.run(big, duration), nl.linear.run(big, duration)
-    print(f"roll step {LARGE_ROLL_STEP:g} in, peaks nonlinear / linear (IDAS {res.metadata['integration_seconds']:.1f} s; "
+    res, lin = nl.run(big, LARGE_STEP_DURATION), nl.linear.run(big, LARGE_STEP_DURATION)
+    print(f"roll step {LARGE_ROLL_STEP:g} in for {LARGE_STEP_DURATION:g} s, peaks nonlinear / linear (IDAS {res.metadata['integration_seconds']:.1f} s; "
           f"at the limits: {res.saturation}):")
     for s in ("phi", "p", "r", "theta", "hdot", "roll/actuator", "roll/actuator_rate", "strain_root_beam_wing_right"):
         print(f"  {s:30s} {np.abs(res.signals[s]).max():10.4g} {np.abs(lin.signals[s]).max():10.4g}")
