@@ -8,10 +8,15 @@ active. Measured side by side in one run (best of ``--repeat``, wall-clock):
   step, limits checked) — the target is under 10 s on the 2-core machine;
 * ``lsim``: ``scipy.signal.lsim`` of the same closed loop and inputs on the 1 ms grid (linear,
   no limits; the yardstick), printed as the ratio simulate / lsim;
-* ``sampled``: the same run with the controller sampled at 100 Hz (Tustin law, ZOH).
+* ``sampled``: the same run with the controller sampled at 100 Hz (Tustin law, ZOH);
+* ``nonlinear``: ``--nonlinear-duration`` s (default 10; 0 skips) of the control law around the
+  nonlinear aircraft (:class:`NonlinearClosedLoopSimulation`, IDAS, rtol 1e-6) after a 0.05 in
+  roll step, once (the trim, the integrator's build and the integration timed apart), printed
+  beside the linear simulation of the same input and duration; then 8 s of a 2 in roll step, whose
+  peaks are printed for both plants (where they part).
 
 Run from the repository root: ``OPENBLAS_NUM_THREADS=1 python -m tests.benchmarks.bench_simulate
-[--repeat N] [--duration S]``.
+[--repeat N] [--duration S] [--nonlinear-duration S]``.
 """
 from __future__ import annotations
 
@@ -23,9 +28,13 @@ import numpy as np
 import scipy.signal
 
 from workbench.design import load_design
-from workbench.simulation import ClosedLoopSimulation, StickTrace, turbulence_noise
+from workbench.simulation import ClosedLoopSimulation, StickTrace, step_input, turbulence_noise
+from workbench.simulation.nonlinear_simulation import NonlinearClosedLoopSimulation, trimmed_aircraft
 
 ROOT = Path(__file__).resolve().parents[2]
+#: in and s: the large roll step of the nonlinear comparison; IDAS fails at 8.49 s of it (the
+#: nonlinear aircraft departs: corrector convergence failure), so it is flown for 8 s.
+LARGE_ROLL_STEP, LARGE_STEP_DURATION = 2.0, 8.0
 
 
 def _best(fn, repeat):
@@ -41,6 +50,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--nonlinear-duration", type=float, default=10.0)
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     design = load_design(ROOT / "designs" / "lctr_acah_full.yaml")
@@ -65,6 +75,31 @@ def main(argv=None):
     print(f"sampled   {t_smp:7.2f} s   (controller at 100 Hz, Tustin + ZOH)")
     print(f"ratio simulate / lsim = {t_sim / t_lsim:.2f}; target simulate < 10 s: "
           f"{'met' if t_sim < 10 else 'NOT met'}")
+    if args.nonlinear_duration > 0:
+        _nonlinear(design, args.nonlinear_duration)
+
+
+def _nonlinear(design, duration: float) -> None:
+    """The nonlinear closed loop's cost, stated (no target: the issue asks for the time)."""
+    t0 = time.perf_counter()
+    aircraft, point = trimmed_aircraft(design.file.plant)
+    t_trim = time.perf_counter() - t0
+    arch, g = design.architecture, design.initial_gains
+    nl = NonlinearClosedLoopSimulation(arch, g, aircraft, point)
+    step = step_input("roll", 0.05)
+    res = nl.run(step, duration)
+    t_lin, _ = _best(lambda: nl.linear.run(step, duration), 1)
+    m = res.metadata
+    print(f"nonlinear {m['integration_seconds']:7.2f} s   ({duration:g} s at 100 Hz, 0.05 in roll step; IDAS "
+          f"{m['idas']}); trim {t_trim:.1f} s, integrator build {m['build_seconds']:.1f} s")
+    print(f"ratio nonlinear / linear simulate ({duration:g} s) = {m['integration_seconds'] / t_lin:.0f}")
+    # a large step: where the two part (shown, not asserted)
+    big = step_input("roll", LARGE_ROLL_STEP)
+    res, lin = nl.run(big, LARGE_STEP_DURATION), nl.linear.run(big, LARGE_STEP_DURATION)
+    print(f"roll step {LARGE_ROLL_STEP:g} in for {LARGE_STEP_DURATION:g} s, peaks nonlinear / linear (IDAS {res.metadata['integration_seconds']:.1f} s; "
+          f"at the limits: {res.saturation}):")
+    for s in ("phi", "p", "r", "theta", "hdot", "roll/actuator", "roll/actuator_rate", "strain_root_beam_wing_right"):
+        print(f"  {s:30s} {np.abs(res.signals[s]).max():10.4g} {np.abs(lin.signals[s]).max():10.4g}")
 
 
 if __name__ == "__main__":
