@@ -162,12 +162,16 @@ def _cmd_run(args) -> int:
     started = time.perf_counter()
     from workbench.optimize.run import run_design
 
+    loaded = {}
     out, doc = run_design(args.design, out_dir=args.out, quiet=args.quiet or not sys.stderr.isatty(),
                           max_iterations=args.max_iter, gains_file=args.gains,
-                          also_writes=() if args.no_report else ("report.html",), started=started)
+                          also_writes=() if args.no_report else ("report.html",), started=started,
+                          loaded=loaded)
     report_started = time.perf_counter()
     if not args.no_report:
-        _report_after(out, "result.json")
+        # the report reads the design just optimised (the same file: no second load)
+        design = loaded.get("design")
+        _report_after(out, "result.json", None if design is None else (lambda path: design))
     finished = time.perf_counter()
     if not args.quiet:
         _spec_table(doc, f"{doc['design']['name']}: optimised")
@@ -182,14 +186,14 @@ def _cmd_run(args) -> int:
     return 0
 
 
-def _report_after(folder, written: str) -> None:
+def _report_after(folder, written: str, load_design=None) -> None:
     """Render ``report.html`` in ``folder`` after ``written`` is safely there: a report that
     cannot be written does not lose the result, and the message says so."""
     from workbench.errors import OutputError
     from workbench.report.html import write_report
 
     try:
-        write_report([folder], folder / "report.html")
+        write_report([folder], folder / "report.html", load_design=load_design)
     except OutputError as exc:
         raise OutputError(f"{exc.message}; {folder / written} was written: render the report later "
                           f"with design report {folder} --out FILE", exc.location) from None

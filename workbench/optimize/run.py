@@ -228,8 +228,8 @@ def result_document(design: Design, x: np.ndarray, result: MultiStageResult | No
 
 
 def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | None = None,
-               gains_file=None, also_writes: Sequence[str] = (), started: float | None = None
-               ) -> tuple[Path, dict[str, Any]]:
+               gains_file=None, also_writes: Sequence[str] = (), started: float | None = None,
+               loaded: dict | None = None) -> tuple[Path, dict[str, Any]]:
     """``design run``: load a design file, optimise and write ``result.json`` (the CLI then
     renders the report).
 
@@ -242,6 +242,8 @@ def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | No
     started : float, optional
         ``time.perf_counter()`` when the command began (default: now), the start of the
         ``load_s`` and ``total_s`` timings.
+    loaded : dict, optional
+        Receives the loaded design under ``"design"`` (the CLI's report reuses it).
 
     Returns
     -------
@@ -252,6 +254,8 @@ def run_design(path, out_dir=None, quiet: bool = False, max_iterations: int | No
     if out_dir is not None:  # checked before the design is even loaded: fail in well under a second
         check_output_folder(Path(out_dir), also_writes)
     design = load_design(path)
+    if loaded is not None:
+        loaded["design"] = design
     return run(design, out_dir, quiet, max_iterations, gains_file, started=t0,
                also_writes=also_writes, load_seconds=time.perf_counter() - t0)
 

@@ -596,7 +596,8 @@ def render(views: list[DesignView], started: float | None = None, renderer: Figu
 
 
 def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = None,
-                 workers: int | None = None, simulation_dirs: Sequence[str | Path] = ()) -> Path:
+                 workers: int | None = None, simulation_dirs: Sequence[str | Path] = (),
+                 load_design=None) -> Path:
     """Render the HTML report of one result directory, or the comparison of several.
 
     Parameters
@@ -614,6 +615,10 @@ def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = Non
     simulation_dirs : sequence of path-like
         Folders ``design simulate`` wrote: adds the simulation section
         (:mod:`workbench.report.simulation_section`).
+    load_design : callable, optional
+        ``path -> design`` for :func:`~workbench.report.data.collect` (e.g. ``design run``
+        hands over the design it has just optimised: no second load, and the spec evaluation
+        at the final gains is its cached one).
 
     Returns
     -------
@@ -639,6 +644,6 @@ def write_report(result_dirs: Sequence[str | Path], out: str | Path | None = Non
     check_writable(out)  # before the figures are rendered (seconds)
     # the workers start first: they import matplotlib while this process collects the data
     with FigureRenderer(workers) as renderer:
-        views = [collect(d) for d in dirs]
+        views = [collect(d, load_design=load_design) for d in dirs]
         page = render(views, started, renderer, simulation_section(simulation_dirs))
     return atomic_write(out, page)
