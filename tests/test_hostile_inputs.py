@@ -150,7 +150,7 @@ def test_a_report_that_cannot_be_written_does_not_lose_the_result(tmp_path, monk
     import workbench.report.html as html
     from workbench.errors import OutputError
 
-    def disk_full(dirs, out=None):
+    def disk_full(dirs, out=None, **options):      # the options write_report takes
         raise OutputError("could not write this file (No space left on device)", str(out))
 
     monkeypatch.setattr(html, "write_report", disk_full)
