@@ -39,3 +39,41 @@ def test_switched_actuator_follows_the_exact_stepping():
     assert set(np.unique(np.abs(modes))) == {0, 1, 2}          # every mode was visited
     assert np.abs(p[:, 0] - X[::100, 0]).max() < 3e-3
     assert np.abs(p[:, 0]).max() <= P_LIM + 1e-9 and np.abs(p[:, 1]).max() <= R_LIM + 1e-6
+
+
+def _flown(width):
+    """The position of :func:`limited_actuator_rates` at ``width`` under :func:`command`, on 10 ms."""
+    x, c = ca.SX.sym("x", 2), ca.SX.sym("c")
+    ode = limited_actuator_rates(x[0], x[1], c, W, ZETA, P_LIM, R_LIM, width)
+    step = ca.integrator("a", "cvodes", {"x": x, "p": c, "ode": ode}, 0.0, 0.01, {"abstol": 1e-10, "reltol": 1e-10})
+    grid = np.arange(121) * 0.01
+    out = np.zeros((grid.size, 2))
+    for k in range(grid.size - 1):
+        out[k + 1] = np.array(step(x0=out[k], p=float(command(grid[k])))["xf"]).ravel()
+    return grid, out
+
+
+def test_smooth_limits_approach_the_exact_stepping_as_the_width_shrinks():
+    """The smooth (C2) limits of width ``w`` (fraction of each limit) against the exact per-mode
+    stepping of the hard limits (:class:`SaturatingSystem`, h = 1e-4 s) on the command of the
+    test above: the position differs by at most about ``w`` times the position limit plus the
+    hard-law switch error (the band slows the actuator only within ``w`` of a limit), the
+    difference shrinks with ``w``, and the limits are never passed. Outside the bands the
+    smooth law is the linear law exactly."""
+    h = 1e-4
+    t = np.arange(int(round(1.2 / h)) + 1) * h
+    system = SaturatingSystem([[0.0, 1.0], [-W ** 2, -2 * ZETA * W]], [[0.0], [W ** 2]],
+                              [LimitedActuator("a", 0, 1, P_LIM, R_LIM)], h, held_inputs=[0])
+    X, _ = system.advance(np.zeros(2), command(t)[:, None])
+    errors = []
+    for width in (0.04, 0.01):
+        grid, p = _flown(width)
+        errors.append(np.abs(p[:, 0] - X[::100, 0]).max())
+        assert errors[-1] < width * P_LIM + 3e-3
+        assert np.abs(p[:, 0]).max() <= P_LIM + 1e-9 and np.abs(p[:, 1]).max() <= R_LIM + 1e-6
+    assert errors[1] < errors[0]
+    x, c = ca.SX.sym("x", 2), ca.SX.sym("c")
+    f = ca.Function("f", [x, c], [limited_actuator_rates(x[0], x[1], c, W, ZETA, P_LIM, R_LIM, 0.01)])
+    for state, cmd in (([1.0, 20.0], 5.0), ([-9.8, -98.0], -30.0), ([0.0, 0.0], 50.0)):
+        expected = [state[1], W ** 2 * (cmd - state[0]) - 2 * ZETA * W * state[1]]
+        assert np.array(f(state, cmd)).ravel().tolist() == expected

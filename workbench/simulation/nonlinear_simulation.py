@@ -112,6 +112,9 @@ class NonlinearClosedLoopSimulation:
         IDAS tolerances.
     position_limits : bool
         False ignores the actuators' position limits.
+    saturation_width : float
+        0: the hard (switched) actuator limits; above 0: the smooth limits of
+        :func:`limited_actuator_rates` with bands of this fraction of each limit.
 
     Raises
     ------
@@ -120,9 +123,11 @@ class NonlinearClosedLoopSimulation:
     """
 
     def __init__(self, architecture: "Architecture", gains, aircraft: "Aircraft", point: "OperatingPoint",
-                 rtol: float = RTOL, atol: float = ATOL, position_limits: bool = True):
+                 rtol: float = RTOL, atol: float = ATOL, position_limits: bool = True,
+                 saturation_width: float = 0.0):
         self.architecture, self.aircraft, self.point = architecture, aircraft, point
         self.rtol, self.atol = rtol, atol
+        self.saturation_width = float(saturation_width)
         #: The linear loop at the same gains: stick axes, actuators and units are its.
         self.linear = ClosedLoopSimulation(architecture, gains, position_limits=position_limits)
         self.gains = self.linear.gains
@@ -165,7 +170,8 @@ class NonlinearClosedLoopSimulation:
             pr = ca.SX.sym(f"act{k}", 2)
             states.append(pr)
             rates.append(limited_actuator_rates(pr[0], pr[1], cmd, act.natural_frequency, act.damping,
-                                           act.position_limit if position_limits else None, act.rate_limit))
+                                           act.position_limit if position_limits else None, act.rate_limit,
+                                                self.saturation_width))
             du[ax.actuator_input] = signals[f"{a}/actuator"] = pr[0]
             signals[f"{a}/actuator_rate"] = pr[1]
         for i, nd in enumerate(arch.definition.nacelles):
@@ -288,15 +294,17 @@ class NonlinearClosedLoopSimulation:
         units = {k: v for k, v in lin.units.items() if k in signals}
         saturation, modes = {}, {}
         dt = float(grid[1] - grid[0])
+        # at a limit: within 1e-6 of it, or inside the smooth law's band (it nears the limit asymptotically)
+        near = 1.0 - max(self.saturation_width, 1e-6)
         for act in self.linear.actuators:
             if not act.limited:
                 continue
             p, r = signals[f"{act.name}/actuator"], signals[f"{act.name}/actuator_rate"]
             mode = np.zeros(grid.size, dtype=np.int8)
             if act.rate_limit is not None:
-                mode[np.abs(r) >= act.rate_limit * (1 - 1e-6)] = 1
+                mode[np.abs(r) >= act.rate_limit * near] = 1
             if act.position_limit is not None:
-                mode[np.abs(p) >= act.position_limit * (1 - 1e-6)] = 2
+                mode[np.abs(p) >= act.position_limit * near] = 2
             modes[act.name] = (mode * np.where(mode == 2, np.sign(p), np.sign(r))).astype(np.int8)
             saturation[act.name] = {"rate_s": float(np.sum(mode[:-1] == 1) * dt),
                                     "position_s": float(np.sum(mode[:-1] == 2) * dt)}
@@ -304,6 +312,7 @@ class NonlinearClosedLoopSimulation:
                 "output_rate_hz": 1.0 / dt, "internal_step_s": h, "controller": "continuous",
                 "plant": f"nonlinear aircraft {self.aircraft.source} from trim (IDAS)",
                 "idas": {"rtol": self.rtol, "atol": self.atol, **stats},
+                "saturation_width": self.saturation_width,
                 "integration_seconds": seconds, "build_seconds": self.build_seconds,
                 "saturation_resolution_s": dt, "sticks": sticks.source, "turbulence_seed": None,
                 "turbulence_scale": 0.0, "actuator_limits": arch.actuator_limits(),
@@ -312,7 +321,8 @@ class NonlinearClosedLoopSimulation:
         return SimulationResult(grid, signals, units, saturation, modes, meta)
 
 
-def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: float | None, rate_limit: float | None):
+def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: float | None, rate_limit: float | None,
+                           width: float = 0.0):
     """``(p', r')`` of a second-order actuator with its position and rate held at their limits.
 
     Parameters
@@ -325,6 +335,9 @@ def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: flo
         Damping ratio.
     position_limit, rate_limit : float or None
         ``+-`` limits (units, units/s); None: unlimited.
+    width : float
+        0: the hard (switched) law. Above 0: the smooth law (:func:`smooth_gate`), whose blends
+        act in a band of this fraction of each limit just inside it (e.g. 0.01).
 
     Returns
     -------
@@ -332,8 +345,12 @@ def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: flo
         The linear law ``p' = r``, ``r' = w^2 (cmd - p) - 2 zeta w r`` where no limit acts; the rate
         held (``r' = 0``) at its limit while the law pushes outward; at a position limit with the
         command outside it ``p' = 0`` and ``r' = -r / STOP_TIME_CONSTANT`` (module docstring).
+        The smooth law equals the linear law outside the bands, never passes a limit, and is
+        twice continuously differentiable (the hard one jumps at every switch).
     """
     r_lin = w ** 2 * (cmd - p) - 2 * zeta * w * r
+    if width > 0:
+        return _smooth_limited_rates(p, r, cmd, r_lin, w, position_limit, rate_limit, float(width))
     r_dot, p_dot = r_lin, r
     if rate_limit is not None:
         R = float(rate_limit)
@@ -345,3 +362,45 @@ def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: flo
         p_dot = ca.if_else(ca.logic_or(ca.logic_and(p >= P, r > 0), ca.logic_and(p <= -P, r < 0)), 0.0, r)
     return ca.vertcat(p_dot, r_dot)
 
+
+def smooth_gate(s):
+    """The C2 step ``0`` for ``s <= 0``, ``1`` for ``s >= 1``, ``6 s^5 - 15 s^4 + 10 s^3`` between.
+
+    Parameters
+    ----------
+    s : casadi.SX or float
+        Dimensionless distance into the blend.
+    """
+    c = ca.fmin(ca.fmax(s, 0.0), 1.0)
+    return c ** 3 * (10.0 + c * (-15.0 + 6.0 * c))
+
+
+def _held_outward(value, drive, limit, band, drive_band):
+    """The factor on ``drive`` (the value's rate) that holds ``value`` at ``+-limit``.
+
+    1 where ``|value| <= limit (1 - band)``; at the limit 0 for a drive outward, 1 for one
+    inward by more than ``drive_band``; C2 in both.
+    """
+    inner_up = smooth_gate((limit - value) / (band * limit))       # 1 inside, 0 at +limit
+    inner_down = smooth_gate((limit + value) / (band * limit))     # 1 inside, 0 at -limit
+    outward_up = smooth_gate(drive / drive_band + 1.0)             # 1 for drive >= 0
+    outward_down = smooth_gate(-drive / drive_band + 1.0)          # 1 for drive <= 0
+    return (1.0 - (1.0 - inner_up) * outward_up) * (1.0 - (1.0 - inner_down) * outward_down)
+
+
+def _smooth_limited_rates(p, r, cmd, r_lin, w, position_limit, rate_limit, width):
+    """The smooth law of :func:`limited_actuator_rates` (``width`` > 0)."""
+    # the drive scales of the outward switches: the rate limit and what the loop reaches in 1/w
+    rate_scale = float(rate_limit) if rate_limit is not None else w * float(position_limit or 1.0)
+    r_dot, p_dot = r_lin, r
+    if rate_limit is not None:
+        r_dot = r_lin * _held_outward(r, r_lin, float(rate_limit), width, width * w * rate_scale)
+    if position_limit is not None:
+        P = float(position_limit)
+        # the stop: position at the limit and command beyond (less the band) bleeds the rate
+        at_up = (1.0 - smooth_gate((P - p) / (width * P))) * smooth_gate((cmd - P) / (width * P) + 1.0)
+        at_down = (1.0 - smooth_gate((P + p) / (width * P))) * smooth_gate((-cmd - P) / (width * P) + 1.0)
+        stop = at_up + at_down
+        r_dot = (1.0 - stop) * r_dot - stop * r / STOP_TIME_CONSTANT
+        p_dot = r * _held_outward(p, r, P, width, width * rate_scale)
+    return ca.vertcat(p_dot, r_dot)
