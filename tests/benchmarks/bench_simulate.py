@@ -13,10 +13,14 @@ active. Measured side by side in one run (best of ``--repeat``, wall-clock):
   nonlinear aircraft (:class:`NonlinearClosedLoopSimulation`, IDAS, rtol 1e-6) after a 0.05 in
   roll step, once (the trim, the integrator's build and the integration timed apart), printed
   beside the linear simulation of the same input and duration; then 8 s of a 2 in roll step, whose
-  peaks are printed for both plants (where they part).
+  peaks are printed for both plants (where they part);
+* ``saturating``: ``--saturating-duration`` s (default 8; 0 skips) of a 4 in pedal step, which
+  drives the yaw actuator into its 100 in/s rate limit and its 10 in stop, flown nonlinear with
+  the hard (switched) limits and with the smooth limits of width 1 % (``saturation_width``),
+  beside the linear simulation (hard limits): peaks, time at each limit, IDAS steps and run time.
 
 Run from the repository root: ``OPENBLAS_NUM_THREADS=1 python -m tests.benchmarks.bench_simulate
-[--repeat N] [--duration S] [--nonlinear-duration S]``.
+[--repeat N] [--duration S] [--nonlinear-duration S] [--saturating-duration S]``.
 """
 from __future__ import annotations
 
@@ -28,6 +32,7 @@ import numpy as np
 import scipy.signal
 
 from workbench.design import load_design
+from workbench.errors import ModelError
 from workbench.simulation import ClosedLoopSimulation, StickTrace, step_input, turbulence_noise
 from workbench.simulation.nonlinear_simulation import NonlinearClosedLoopSimulation, trimmed_aircraft
 
@@ -35,6 +40,10 @@ ROOT = Path(__file__).resolve().parents[2]
 #: in and s: the large roll step of the nonlinear comparison; IDAS fails at 8.49 s of it (the
 #: nonlinear aircraft departs: corrector convergence failure), so it is flown for 8 s.
 LARGE_ROLL_STEP, LARGE_STEP_DURATION = 2.0, 8.0
+#: in: the pedal step of the saturating case (linear: 0.1 s at the yaw rate limit, 0.3 s at the stop).
+SATURATING_PEDAL_STEP = 4.0
+#: fraction of each limit: the smooth limits' band flown beside the hard ones.
+SMOOTH_WIDTH = 0.01
 
 
 def _best(fn, repeat):
@@ -51,6 +60,7 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--nonlinear-duration", type=float, default=10.0)
+    ap.add_argument("--saturating-duration", type=float, default=8.0)
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     design = load_design(ROOT / "designs" / "lctr_acah_full.yaml")
@@ -75,15 +85,18 @@ def main(argv=None):
     print(f"sampled   {t_smp:7.2f} s   (controller at 100 Hz, Tustin + ZOH)")
     print(f"ratio simulate / lsim = {t_sim / t_lsim:.2f}; target simulate < 10 s: "
           f"{'met' if t_sim < 10 else 'NOT met'}")
+    if args.nonlinear_duration > 0 or args.saturating_duration > 0:
+        t0 = time.perf_counter()
+        aircraft, point = trimmed_aircraft(design.file.plant)
+        print(f"trim {time.perf_counter() - t0:.1f} s")
     if args.nonlinear_duration > 0:
-        _nonlinear(design, args.nonlinear_duration)
+        _nonlinear(design, aircraft, point, args.nonlinear_duration)
+    if args.saturating_duration > 0:
+        _saturating(design, aircraft, point, args.saturating_duration)
 
 
-def _nonlinear(design, duration: float) -> None:
+def _nonlinear(design, aircraft, point, duration: float) -> None:
     """The nonlinear closed loop's cost, stated (no target: the issue asks for the time)."""
-    t0 = time.perf_counter()
-    aircraft, point = trimmed_aircraft(design.file.plant)
-    t_trim = time.perf_counter() - t0
     arch, g = design.architecture, design.initial_gains
     nl = NonlinearClosedLoopSimulation(arch, g, aircraft, point)
     step = step_input("roll", 0.05)
@@ -91,7 +104,7 @@ def _nonlinear(design, duration: float) -> None:
     t_lin, _ = _best(lambda: nl.linear.run(step, duration), 1)
     m = res.metadata
     print(f"nonlinear {m['integration_seconds']:7.2f} s   ({duration:g} s at 100 Hz, 0.05 in roll step; IDAS "
-          f"{m['idas']}); trim {t_trim:.1f} s, integrator build {m['build_seconds']:.1f} s")
+          f"{m['idas']}); integrator build {m['build_seconds']:.1f} s")
     print(f"ratio nonlinear / linear simulate ({duration:g} s) = {m['integration_seconds'] / t_lin:.0f}")
     # a large step: where the two part (shown, not asserted)
     big = step_input("roll", LARGE_ROLL_STEP)
@@ -100,6 +113,33 @@ def _nonlinear(design, duration: float) -> None:
           f"at the limits: {res.saturation}):")
     for s in ("phi", "p", "r", "theta", "hdot", "roll/actuator", "roll/actuator_rate", "strain_root_beam_wing_right"):
         print(f"  {s:30s} {np.abs(res.signals[s]).max():10.4g} {np.abs(lin.signals[s]).max():10.4g}")
+
+
+
+def _saturating(design, aircraft, point, duration: float) -> None:
+    """A pedal step into the yaw actuator's limits, nonlinear (hard and smooth limits) and linear."""
+    arch, g = design.architecture, design.initial_gains
+    step = step_input("yaw", SATURATING_PEDAL_STEP)
+    runs = {}
+    for label, width in (("hard", 0.0), (f"smooth {SMOOTH_WIDTH:g}", SMOOTH_WIDTH)):
+        nl = NonlinearClosedLoopSimulation(arch, g, aircraft, point, saturation_width=width)
+        try:
+            runs[f"nonlinear {label}"] = nl.run(step, duration)
+        except ModelError as exc:
+            print(f"nonlinear {label}: {exc}")
+    runs["linear"] = nl.linear.run(step, duration)
+    print(f"pedal step {SATURATING_PEDAL_STEP:g} in for {duration:g} s:")
+    for label, res in runs.items():
+        m = res.metadata
+        cost = (f"IDAS {m['integration_seconds']:.1f} s, build {m['build_seconds']:.1f} s, {m['idas']}"
+                if "idas" in m else "exact stepping")
+        print(f"  {label:18s} at the limits (s): "
+              f"{ {a: v for a, v in res.saturation.items() if v['rate_s'] or v['position_s']} }; {cost}")
+    print("  peaks:" + "".join(f" {label:>18s}" for label in runs))
+    for s in ("psi", "r", "p", "phi", "yaw/actuator", "yaw/actuator_rate", "roll/actuator",
+              "strain_root_beam_wing_right"):
+        if all(s in res.signals for res in runs.values()):
+            print(f"  {s:28s}" + "".join(f" {np.abs(res.signals[s]).max():18.4g}" for res in runs.values()))
 
 
 if __name__ == "__main__":
