@@ -22,9 +22,15 @@ one index-1 DAE with IDAS:
 * **actuators** (:class:`~workbench.control.blocks.Actuator`) with their limits about trim, as
   in the linear simulation: rate saturation holds the rate while the linear law pushes outward;
   at a position stop the position is held and the rate bled to zero with
-  :data:`STOP_TIME_CONSTANT` (the linear simulation sets it to zero at once). The switches are
-  right-hand sides that change form (``if_else``); IDAS finds them by its error test, without
-  event location, so a switch time is as accurate as the tolerances.
+  :data:`STOP_TIME_CONSTANT` (the linear simulation sets it to zero at once). The hard limits
+  (``saturation_width=0``, the default) are right-hand sides that change form (``if_else``);
+  IDAS finds the switches by its error test, without event location, so a switch time is as
+  accurate as the tolerances. ``saturation_width > 0`` flies smooth (C2) limits instead
+  (:func:`limited_actuator_rates`): blends in a band of that fraction of each limit just inside
+  it, which never pass the limit; the time "at a limit" then counts the band. Against the hard
+  limits' exact stepping an 8 Hz actuator driven into its 100 in/s rate limit and 10 in stop
+  moves 0.13 in from it at width 0.04, 0.022 in at 0.01, 0.003 in at 0.0025
+  (``tests/simulation/test_nonlinear_actuator.py``).
 
 Why one DAE and not the aircraft stepped between controller samples: every IDAS restart starts
 again at order 1 with tiny steps (0.01 s of LCTR2 flight: 23 steps, 0.5 s from a restart; 3.5
@@ -64,7 +70,7 @@ if TYPE_CHECKING:
     from workbench.aircraft.linearize import OperatingPoint
     from workbench.control.architecture import Architecture
 
-__all__ = ["NonlinearClosedLoopSimulation", "trimmed_aircraft", "limited_actuator_rates", "STOP_TIME_CONSTANT", "RTOL", "ATOL"]
+__all__ = ["NonlinearClosedLoopSimulation", "trimmed_aircraft", "limited_actuator_rates", "smooth_gate", "STOP_TIME_CONSTANT", "RTOL", "ATOL"]
 
 #: s: time constant with which a position stop bleeds the actuator's rate state to zero.
 STOP_TIME_CONSTANT = 1e-3
