@@ -42,10 +42,13 @@ them).
 
 Cost (LCTR2 full-order design, 2 shared cores, rtol 1e-6): building the integrator 6-20 s (the
 symbolic Jacobian of the residual), 10 s of flight after a 0.05 in roll step 42 s (4707 steps,
-842 Jacobians), 8 s after a 2 in roll step 57 s. Known limit: a 4 in roll step, which drives the
-actuators into their limits, had not finished 8 s after 13 CPU-minutes — the switched right-hand
-sides make IDAS cut its step at every switch, and the rotor's 4/rev content in the sensors makes
-the limits switch often; event-located switches or a smoothed saturation would be the fix.
+842 Jacobians), 8 s after a 2 in roll step 57 s. The limits are not what makes large inputs
+slow: a 4 in pedal step (the yaw actuator 0.1 s at its rate limit, 0.32 s at its stop) flies
+8 s in 9278 steps (48-74 s under load), with the smooth limits (width 0.01) in 9255; its first
+0.5 s, which hold every switch, take 846 steps against 235 for a small input. A 4 in roll step
+touches no limit (roll actuator rate at most 64 of 100 in/s) and flies 3 s in 2442 steps, but
+had not finished 6 s after 6.5 CPU-minutes (nor 8 s after 13): the steps collapse in the flight
+after its 0.62 rad bank, not at a switch (``tests/benchmarks/bench_simulate.py``).
 
 Outputs are recorded as deviations from ``y0`` under the linear simulation's names, so the
 files, plots and comparisons take either record.
