@@ -7,6 +7,7 @@ limit, then its 10 in position stop and back out, gives the same position histor
 sum of the linear stepping's switch error (``|r'| h^2 / 2`` = 1e-3 in per switch at h = 1e-4 s
 with ``|r'| <= 2e5 in/s^2``) and the stop's rate bleed (``STOP_TIME_CONSTANT`` 1 ms times the
 100 in/s it stops from gives at most 0.1 in of rate-time, which the held position does not see).
+The smooth limits (``width`` > 0) approach the same history as the width shrinks.
 """
 import casadi as ca
 import numpy as np
