@@ -140,6 +140,14 @@ def _saturating(design, aircraft, point, duration: float) -> None:
               "strain_root_beam_wing_right"):
         if all(s in res.signals for res in runs.values()):
             print(f"  {s:28s}" + "".join(f" {np.abs(res.signals[s]).max():18.4g}" for res in runs.values()))
+    # where they part: the first time a nonlinear record is off the linear one by 10 % of its peak
+    linear = runs["linear"]
+    for s in ("phi", "roll/actuator", "r"):
+        ref = linear.signals[s]
+        parts = {label: res.time[np.argmax(np.abs(res.signals[s] - ref) > 0.1 * np.abs(ref).max())]
+                 for label, res in runs.items() if label != "linear"}
+        print(f"  {s} parts from linear (10 % of its peak) at t = "
+              + ", ".join(f"{t:.2f} s ({label})" for label, t in parts.items()))
 
 
 if __name__ == "__main__":
