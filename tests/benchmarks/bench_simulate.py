@@ -17,7 +17,9 @@ active. Measured side by side in one run (best of ``--repeat``, wall-clock):
 * ``saturating``: ``--saturating-duration`` s (default 8; 0 skips) of a 4 in pedal step, which
   drives the yaw actuator into its 100 in/s rate limit and its 10 in stop, flown nonlinear with
   the hard (switched) limits and with the smooth limits of width 1 % (``saturation_width``),
-  beside the linear simulation (hard limits): peaks, time at each limit, IDAS steps and run time.
+  beside the linear simulation (hard limits): peaks, time at each limit, IDAS steps, run time and
+  when each nonlinear record parts from the linear one (measured: 9278 steps hard, 9255 smooth,
+  44 s each; bank 0.147 rad against 0.052, parting at 0.44 s, during the saturation).
 
 Run from the repository root: ``OPENBLAS_NUM_THREADS=1 python -m tests.benchmarks.bench_simulate
 [--repeat N] [--duration S] [--nonlinear-duration S] [--saturating-duration S]``.
