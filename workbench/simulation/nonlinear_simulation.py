@@ -46,9 +46,10 @@ symbolic Jacobian of the residual), 10 s of flight after a 0.05 in roll step 42 
 slow: a 4 in pedal step (the yaw actuator 0.1 s at its rate limit, 0.32 s at its stop) flies
 8 s in 9278 steps (48-74 s under load), with the smooth limits (width 0.01) in 9255; its first
 0.5 s, which hold every switch, take 846 steps against 235 for a small input. A 4 in roll step
-touches no limit (roll actuator rate at most 64 of 100 in/s) and flies 3 s in 2442 steps, but
-had not finished 6 s after 6.5 CPU-minutes (nor 8 s after 13): the steps collapse in the flight
-after its 0.62 rad bank, not at a switch (``tests/benchmarks/bench_simulate.py``).
+touches no limit (roll actuator rate at most 64 of 100 in/s) and flies 4.5 s in 4579 steps
+(22 s; the roll actuator at 7.0 in against the linear 3.1), but had not finished 6 s after
+6.5 CPU-minutes (nor 8 s after 13): the steps collapse as the aircraft departs after its
+0.64 rad bank, not at a switch (``tests/benchmarks/bench_simulate.py``).
 
 Outputs are recorded as deviations from ``y0`` under the linear simulation's names, so the
 files, plots and comparisons take either record.
