@@ -22,9 +22,15 @@ one index-1 DAE with IDAS:
 * **actuators** (:class:`~workbench.control.blocks.Actuator`) with their limits about trim, as
   in the linear simulation: rate saturation holds the rate while the linear law pushes outward;
   at a position stop the position is held and the rate bled to zero with
-  :data:`STOP_TIME_CONSTANT` (the linear simulation sets it to zero at once). The switches are
-  right-hand sides that change form (``if_else``); IDAS finds them by its error test, without
-  event location, so a switch time is as accurate as the tolerances.
+  :data:`STOP_TIME_CONSTANT` (the linear simulation sets it to zero at once). The hard limits
+  (``saturation_width=0``, the default) are right-hand sides that change form (``if_else``);
+  IDAS finds the switches by its error test, without event location, so a switch time is as
+  accurate as the tolerances. ``saturation_width > 0`` flies smooth (C2) limits instead
+  (:func:`limited_actuator_rates`): blends in a band of that fraction of each limit just inside
+  it, which never pass the limit; the time "at a limit" then counts the band. Against the hard
+  limits' exact stepping an 8 Hz actuator driven into its 100 in/s rate limit and 10 in stop
+  moves 0.13 in from it at width 0.04, 0.022 in at 0.01, 0.003 in at 0.0025
+  (``tests/simulation/test_nonlinear_actuator.py``).
 
 Why one DAE and not the aircraft stepped between controller samples: every IDAS restart starts
 again at order 1 with tiny steps (0.01 s of LCTR2 flight: 23 steps, 0.5 s from a restart; 3.5
@@ -36,10 +42,14 @@ them).
 
 Cost (LCTR2 full-order design, 2 shared cores, rtol 1e-6): building the integrator 6-20 s (the
 symbolic Jacobian of the residual), 10 s of flight after a 0.05 in roll step 42 s (4707 steps,
-842 Jacobians), 8 s after a 2 in roll step 57 s. Known limit: a 4 in roll step, which drives the
-actuators into their limits, had not finished 8 s after 13 CPU-minutes — the switched right-hand
-sides make IDAS cut its step at every switch, and the rotor's 4/rev content in the sensors makes
-the limits switch often; event-located switches or a smoothed saturation would be the fix.
+842 Jacobians), 8 s after a 2 in roll step 57 s. The limits are not what makes large inputs
+slow: a 4 in pedal step (the yaw actuator 0.1 s at its rate limit, 0.32 s at its stop) flies
+8 s in 9278 steps (48-74 s under load), with the smooth limits (width 0.01) in 9255; its first
+0.5 s, which hold every switch, take 846 steps against 235 for a small input. A 4 in roll step
+touches no limit (roll actuator rate at most 64 of 100 in/s) and flies 4.5 s in 4579 steps
+(22 s; the roll actuator at 7.0 in against the linear 3.1), but had not finished 6 s after
+6.5 CPU-minutes (nor 8 s after 13): the steps collapse as the aircraft departs after its
+0.64 rad bank, not at a switch (``tests/benchmarks/bench_simulate.py``).
 
 Outputs are recorded as deviations from ``y0`` under the linear simulation's names, so the
 files, plots and comparisons take either record.
@@ -64,7 +74,7 @@ if TYPE_CHECKING:
     from workbench.aircraft.linearize import OperatingPoint
     from workbench.control.architecture import Architecture
 
-__all__ = ["NonlinearClosedLoopSimulation", "trimmed_aircraft", "limited_actuator_rates", "STOP_TIME_CONSTANT", "RTOL", "ATOL"]
+__all__ = ["NonlinearClosedLoopSimulation", "trimmed_aircraft", "limited_actuator_rates", "smooth_gate", "STOP_TIME_CONSTANT", "RTOL", "ATOL"]
 
 #: s: time constant with which a position stop bleeds the actuator's rate state to zero.
 STOP_TIME_CONSTANT = 1e-3
@@ -112,6 +122,9 @@ class NonlinearClosedLoopSimulation:
         IDAS tolerances.
     position_limits : bool
         False ignores the actuators' position limits.
+    saturation_width : float
+        0: the hard (switched) actuator limits; above 0: the smooth limits of
+        :func:`limited_actuator_rates` with bands of this fraction of each limit.
 
     Raises
     ------
@@ -120,9 +133,11 @@ class NonlinearClosedLoopSimulation:
     """
 
     def __init__(self, architecture: "Architecture", gains, aircraft: "Aircraft", point: "OperatingPoint",
-                 rtol: float = RTOL, atol: float = ATOL, position_limits: bool = True):
+                 rtol: float = RTOL, atol: float = ATOL, position_limits: bool = True,
+                 saturation_width: float = 0.0):
         self.architecture, self.aircraft, self.point = architecture, aircraft, point
         self.rtol, self.atol = rtol, atol
+        self.saturation_width = float(saturation_width)
         #: The linear loop at the same gains: stick axes, actuators and units are its.
         self.linear = ClosedLoopSimulation(architecture, gains, position_limits=position_limits)
         self.gains = self.linear.gains
@@ -165,7 +180,8 @@ class NonlinearClosedLoopSimulation:
             pr = ca.SX.sym(f"act{k}", 2)
             states.append(pr)
             rates.append(limited_actuator_rates(pr[0], pr[1], cmd, act.natural_frequency, act.damping,
-                                           act.position_limit if position_limits else None, act.rate_limit))
+                                           act.position_limit if position_limits else None, act.rate_limit,
+                                                self.saturation_width))
             du[ax.actuator_input] = signals[f"{a}/actuator"] = pr[0]
             signals[f"{a}/actuator_rate"] = pr[1]
         for i, nd in enumerate(arch.definition.nacelles):
@@ -288,15 +304,17 @@ class NonlinearClosedLoopSimulation:
         units = {k: v for k, v in lin.units.items() if k in signals}
         saturation, modes = {}, {}
         dt = float(grid[1] - grid[0])
+        # at a limit: within 1e-6 of it, or inside the smooth law's band (it nears the limit asymptotically)
+        near = 1.0 - max(self.saturation_width, 1e-6)
         for act in self.linear.actuators:
             if not act.limited:
                 continue
             p, r = signals[f"{act.name}/actuator"], signals[f"{act.name}/actuator_rate"]
             mode = np.zeros(grid.size, dtype=np.int8)
             if act.rate_limit is not None:
-                mode[np.abs(r) >= act.rate_limit * (1 - 1e-6)] = 1
+                mode[np.abs(r) >= act.rate_limit * near] = 1
             if act.position_limit is not None:
-                mode[np.abs(p) >= act.position_limit * (1 - 1e-6)] = 2
+                mode[np.abs(p) >= act.position_limit * near] = 2
             modes[act.name] = (mode * np.where(mode == 2, np.sign(p), np.sign(r))).astype(np.int8)
             saturation[act.name] = {"rate_s": float(np.sum(mode[:-1] == 1) * dt),
                                     "position_s": float(np.sum(mode[:-1] == 2) * dt)}
@@ -304,6 +322,7 @@ class NonlinearClosedLoopSimulation:
                 "output_rate_hz": 1.0 / dt, "internal_step_s": h, "controller": "continuous",
                 "plant": f"nonlinear aircraft {self.aircraft.source} from trim (IDAS)",
                 "idas": {"rtol": self.rtol, "atol": self.atol, **stats},
+                "saturation_width": self.saturation_width,
                 "integration_seconds": seconds, "build_seconds": self.build_seconds,
                 "saturation_resolution_s": dt, "sticks": sticks.source, "turbulence_seed": None,
                 "turbulence_scale": 0.0, "actuator_limits": arch.actuator_limits(),
@@ -312,7 +331,8 @@ class NonlinearClosedLoopSimulation:
         return SimulationResult(grid, signals, units, saturation, modes, meta)
 
 
-def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: float | None, rate_limit: float | None):
+def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: float | None, rate_limit: float | None,
+                           width: float = 0.0):
     """``(p', r')`` of a second-order actuator with its position and rate held at their limits.
 
     Parameters
@@ -325,6 +345,9 @@ def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: flo
         Damping ratio.
     position_limit, rate_limit : float or None
         ``+-`` limits (units, units/s); None: unlimited.
+    width : float
+        0: the hard (switched) law. Above 0: the smooth law (:func:`smooth_gate`), whose blends
+        act in a band of this fraction of each limit just inside it (e.g. 0.01).
 
     Returns
     -------
@@ -332,8 +355,12 @@ def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: flo
         The linear law ``p' = r``, ``r' = w^2 (cmd - p) - 2 zeta w r`` where no limit acts; the rate
         held (``r' = 0``) at its limit while the law pushes outward; at a position limit with the
         command outside it ``p' = 0`` and ``r' = -r / STOP_TIME_CONSTANT`` (module docstring).
+        The smooth law equals the linear law outside the bands, never passes a limit, and is
+        twice continuously differentiable (the hard one jumps at every switch).
     """
     r_lin = w ** 2 * (cmd - p) - 2 * zeta * w * r
+    if width > 0:
+        return _smooth_limited_rates(p, r, cmd, r_lin, w, position_limit, rate_limit, float(width))
     r_dot, p_dot = r_lin, r
     if rate_limit is not None:
         R = float(rate_limit)
@@ -345,3 +372,45 @@ def limited_actuator_rates(p, r, cmd, w: float, zeta: float, position_limit: flo
         p_dot = ca.if_else(ca.logic_or(ca.logic_and(p >= P, r > 0), ca.logic_and(p <= -P, r < 0)), 0.0, r)
     return ca.vertcat(p_dot, r_dot)
 
+
+def smooth_gate(s):
+    """The C2 step ``0`` for ``s <= 0``, ``1`` for ``s >= 1``, ``6 s^5 - 15 s^4 + 10 s^3`` between.
+
+    Parameters
+    ----------
+    s : casadi.SX or float
+        Dimensionless distance into the blend.
+    """
+    c = ca.fmin(ca.fmax(s, 0.0), 1.0)
+    return c ** 3 * (10.0 + c * (-15.0 + 6.0 * c))
+
+
+def _held_outward(value, drive, limit, band, drive_band):
+    """The factor on ``drive`` (the value's rate) that holds ``value`` at ``+-limit``.
+
+    1 where ``|value| <= limit (1 - band)``; at the limit 0 for a drive outward, 1 for one
+    inward by more than ``drive_band``; C2 in both.
+    """
+    inner_up = smooth_gate((limit - value) / (band * limit))       # 1 inside, 0 at +limit
+    inner_down = smooth_gate((limit + value) / (band * limit))     # 1 inside, 0 at -limit
+    outward_up = smooth_gate(drive / drive_band + 1.0)             # 1 for drive >= 0
+    outward_down = smooth_gate(-drive / drive_band + 1.0)          # 1 for drive <= 0
+    return (1.0 - (1.0 - inner_up) * outward_up) * (1.0 - (1.0 - inner_down) * outward_down)
+
+
+def _smooth_limited_rates(p, r, cmd, r_lin, w, position_limit, rate_limit, width):
+    """The smooth law of :func:`limited_actuator_rates` (``width`` > 0)."""
+    # the drive scales of the outward switches: the rate limit and what the loop reaches in 1/w
+    rate_scale = float(rate_limit) if rate_limit is not None else w * float(position_limit or 1.0)
+    r_dot, p_dot = r_lin, r
+    if rate_limit is not None:
+        r_dot = r_lin * _held_outward(r, r_lin, float(rate_limit), width, width * w * rate_scale)
+    if position_limit is not None:
+        P = float(position_limit)
+        # the stop: position at the limit and command beyond (less the band) bleeds the rate
+        at_up = (1.0 - smooth_gate((P - p) / (width * P))) * smooth_gate((cmd - P) / (width * P) + 1.0)
+        at_down = (1.0 - smooth_gate((P + p) / (width * P))) * smooth_gate((-cmd - P) / (width * P) + 1.0)
+        stop = at_up + at_down
+        r_dot = (1.0 - stop) * r_dot - stop * r / STOP_TIME_CONSTANT
+        p_dot = r * _held_outward(p, r, P, width, width * rate_scale)
+    return ca.vertcat(p_dot, r_dot)
