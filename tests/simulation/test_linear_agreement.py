@@ -62,8 +62,10 @@ def test_random_sticks_equal_the_closed_loop(request, tmp_path, name):
 
 
 def test_sampled_controller_converges_at_first_order(heave):
-    """The Tustin law with a zero-order hold approaches the continuous loop as the rate grows;
-    the error of a step response halves when the rate doubles (the hold's delay h/2 dominates)."""
+    """The Tustin law with a zero-order hold approaches the continuous loop at first order: the
+    hold delays the law by h/2, so the step response's error is bounded by the closed form
+    ``(h/2) max|dy/dt|`` of a pure delay and, being first order, stays above half of it
+    (measured 0.72-0.73 of it at 100-400 Hz)."""
     arch, g = heave.architecture, heave.initial_gains
     ref = ClosedLoopSimulation(arch, g).run(step_input("heave", 0.5), duration=6.0, output_rate=100.0)
     err = []
@@ -71,9 +73,10 @@ def test_sampled_controller_converges_at_first_order(heave):
         res = ClosedLoopSimulation(arch, g, controller_rate=rate).run(step_input("heave", 0.5), duration=6.0,
                                                                       output_rate=100.0)
         err.append(np.max(np.abs(res.signals["heave/response"] - ref.signals["heave/response"])))
-    peak = np.max(np.abs(ref.signals["heave/response"]))
-    assert err[0] < 0.02 * peak
-    assert 1.6 < err[0] / err[1] < 2.5 and 1.6 < err[1] / err[2] < 2.5, err
+    err = np.array(err)
+    slope = np.max(np.abs(np.gradient(ref.signals["heave/response"], ref.time)))
+    delay_bound = np.array([0.5 / rate * slope for rate in (100, 200, 400)])
+    assert np.all(err <= delay_bound) and np.all(err >= 0.5 * delay_bound), (err, delay_bound)
 
 
 def test_plant_side_is_plant_times_actuator(heave):

@@ -167,12 +167,12 @@ class GridResponses:
         self._columns: dict = {}
         self._direct: dict = {}
         if path is None:
-            block = controller.freqresp(w, output_index=self.loop_rows, input_index=self.loop_cols)
+            block = controller.responder().evaluate(w, self.loop_rows, self.loop_cols)
         else:
             o, i = path
             rows = np.concatenate([self.loop_rows, [o]])
             cols = np.concatenate([self.loop_cols, [i]])
-            whole = controller.freqresp(w, output_index=rows, input_index=cols)
+            whole = controller.responder().evaluate(w, rows, cols)
             block = whole[:, :-1, :-1]
             nv = self.n_v
             self._rows[o] = (whole[:, -1, :nv], whole[:, -1, nv:-1])
@@ -189,7 +189,7 @@ class GridResponses:
         """``(o_v, o_y)`` of external output ``o``: shapes (nw, n_v), (nw, n_y)."""
         hit = self._rows.get(o)
         if hit is None:
-            row = self.controller.freqresp(self.w, output_index=[o], input_index=self.loop_cols)[:, 0, :]
+            row = self.controller.responder().evaluate(self.w, [o], self.loop_cols)[:, 0, :]
             hit = (row[:, :self.n_v], row[:, self.n_v:])
             self._rows[o] = hit
         return hit
@@ -198,7 +198,7 @@ class GridResponses:
         """``(z_e, u_e)`` of external input ``i``: shapes (nw, n_z, 1), (nw, n_u, 1)."""
         hit = self._columns.get(i)
         if hit is None:
-            col = self.controller.freqresp(self.w, output_index=self.loop_rows, input_index=[i])
+            col = self.controller.responder().evaluate(self.w, self.loop_rows, [i])
             hit = (col[:, :self.n_z], col[:, self.n_z:])
             self._columns[i] = hit
         return hit
@@ -207,7 +207,7 @@ class GridResponses:
         """``o_e[:, o, i]``: the controller's own path from input ``i`` to output ``o``, (nw,)."""
         hit = self._direct.get((o, i))
         if hit is None:
-            hit = self.controller.freqresp(self.w, output_index=[o], input_index=[i])[:, 0, 0]
+            hit = self.controller.responder().evaluate(self.w, [o], [i])[:, 0, 0]
             self._direct[(o, i)] = hit
         return hit
 
@@ -439,7 +439,7 @@ class PointResponses:
         n_loop_rows, n_loop_cols = len(loop_rows), len(loop_cols)
 
         def evaluate(points, rows, cols):
-            got = controller.freqresp(w[points], output_index=rows, input_index=cols, derivative=derivative)
+            got = controller.responder().evaluate(w[points], rows, cols, derivative)
             return got if derivative else (got, None)
 
         # the loop blocks at every point; then each output's row only at its own points and each
@@ -475,7 +475,7 @@ class PointResponses:
         for name, value in {**loop_blocks(block), **fields[0]}.items():
             setattr(self, name, value)
         if derivative:
-            self.plant, self.d_plant = plant.freqresp(w, derivative=True)
+            self.plant, self.d_plant = plant.responder().evaluate(w, derivative=True)
             for name, value in {**loop_blocks(d_block), **fields[1]}.items():
                 setattr(self, "d_" + name, value)
         else:

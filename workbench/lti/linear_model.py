@@ -552,12 +552,11 @@ class LinearModel:
         frame = pd.DataFrame(rows, columns=["real", "imag", "frequency", "damping", "dominant"])
         return frame.sort_values(["frequency", "real"], ignore_index=True)
 
-    def freqresp(self, w, inputs=None, outputs=None, method: str = "auto", output_index=None,
-                 input_index=None, derivative: bool = False):
+    def freqresp(self, w, inputs=None, outputs=None, method: str = "auto") -> np.ndarray:
         """Frequency response ``C (jw I - A)^-1 B + D``.
 
-        The factorisation (eigen- or Schur decomposition, chosen and verified per model, see
-        :mod:`workbench.lti.frequency_response`) is computed once per model and reused.
+        The factorisation (eigen- or Schur, chosen and verified per model) is made once and
+        kept (:meth:`responder`: sub-blocks by position, the exact frequency derivative).
 
         Parameters
         ----------
@@ -567,29 +566,19 @@ class LinearModel:
             Restrict to these signals (in the order given).
         method : {"auto", "modal", "schur", "direct"}
             Evaluation method.
-        output_index, input_index : array_like of int, optional
-            Restrict to these outputs and inputs by position, using this model's own
-            factorisation (only the entries of the block are evaluated; the many few-frequency
-            calls of a root refinement on a large controller read a few rows of it).
-        derivative : bool
-            Also the exact derivative with respect to frequency, per rad/s (automatic method).
 
         Returns
         -------
         ndarray, complex, shape (len(w), n_outputs, n_inputs)
-            With ``derivative``, the pair ``(response, d response / d w)``.
         """
-        if output_index is not None or input_index is not None or derivative:
-            if inputs is not None or outputs is not None or method != "auto":
-                raise ValueError("give signal names or positions, with the automatic method")
-            return self._frequency_responder().evaluate(w, output_index, input_index, derivative)
         model = self if inputs is None and outputs is None else self.select(inputs, outputs)
         if method == "auto":
-            return model._frequency_responder().evaluate(w)
+            return model.responder().evaluate(w)
         return FrequencyResponder(model.A, model.B, model.C, model.D, method).evaluate(w)
 
-    def _frequency_responder(self) -> FrequencyResponder:
-        """This model's factorisation for frequency responses, made on first use."""
+    def responder(self) -> FrequencyResponder:
+        """This model's kept :class:`~workbench.lti.frequency_response.FrequencyResponder` (its
+        ``evaluate(w, rows, cols, derivative)``: a block, or d/dw, with no new factorisation)."""
         if self._responder is None:
             object.__setattr__(self, "_responder", FrequencyResponder(self.A, self.B, self.C, self.D))
         return self._responder
