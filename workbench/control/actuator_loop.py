@@ -129,6 +129,15 @@ class GainGraph:
         return cls(rows, cols, depth, at_cols, np.searchsorted(rows, cols[at_cols]))
 
 
+def loop_blocks(block: np.ndarray, n_z: int, n_v: int, graph) -> dict[str, np.ndarray]:
+    """``z_v, z_y, u_v, u_y`` and ``zv`` (``z_v`` on the gain graph's rows and columns; None
+    without a graph) of a controller block over rows ``z + u`` and columns ``v + y``."""
+    c = np.ascontiguousarray
+    z_v = c(block[:, :n_z, :n_v])
+    return {"z_v": z_v, "z_y": c(block[:, :n_z, n_v:]), "u_v": c(block[:, n_z:, :n_v]),
+            "u_y": c(block[:, n_z:, n_v:]), "zv": None if graph is None else c(z_v[:, graph.rows][:, :, graph.cols])}
+
+
 class GridResponses:
     """The gain-independent responses of one frequency grid, by signal group, evaluated as the
     closed loop asks for them.
@@ -178,11 +187,8 @@ class GridResponses:
             self._rows[o] = (whole[:, -1, :nv], whole[:, -1, nv:-1])
             self._columns[i] = (whole[:, :self.n_z, -1:], whole[:, self.n_z:-1, -1:])
             self._direct[(o, i)] = whole[:, -1, -1]
-        c = np.ascontiguousarray
-        nz, nv = self.n_z, self.n_v
-        self.z_v, self.z_y = c(block[:, :nz, :nv]), c(block[:, :nz, nv:])
-        self.u_v, self.u_y = c(block[:, nz:, :nv]), c(block[:, nz:, nv:])
-        self.zv = None if graph is None else c(self.z_v[:, graph.rows][:, :, graph.cols])
+        for name, value in loop_blocks(block, self.n_z, self.n_v, graph).items():
+            setattr(self, name, value)
         self.plant = plant.freqresp(w)
 
     def output_row(self, o: int):
@@ -247,9 +253,9 @@ class ActuatorLoop:
         self.b_delta = self.delta(grid.z_y)                                    # (nw, r, n_y)
         self.u_v_gamma = grid.u_v * g[:, None, :]
         self.u_v_gamma_rows = np.ascontiguousarray(self.u_v_gamma[:, :, rows])
-        k_uy = grid.u_y + self.u_v_gamma @ grid.z_y + self.u_v_gamma_rows @ self.b_delta
+        self.k_uy = grid.u_y + self.u_v_gamma @ grid.z_y + self.u_v_gamma_rows @ self.b_delta
         n_u = grid.u_v.shape[1]
-        self.return_difference = np.eye(n_u)[None] - k_uy @ grid.plant       # L, (nw, n_u, n_u)
+        self.return_difference = np.eye(n_u)[None] - self.k_uy @ grid.plant  # L, (nw, n_u, n_u)
         self._columns: dict = {}
 
     def delta(self, x: np.ndarray) -> np.ndarray:
@@ -283,6 +289,11 @@ class ActuatorLoop:
     def closed_column(self, z_e: np.ndarray, u_e: np.ndarray):
         """Closed-loop plant outputs ``y`` (nw, n_y) and gain inputs ``z`` (nw, m) of an
         external input whose controller columns are ``z_e`` (nw, m, 1) and ``u_e`` (nw, n_u, 1)."""
+        return self.column_parts(z_e, u_e)[2:]
+
+    def column_parts(self, z_e: np.ndarray, u_e: np.ndarray):
+        """:meth:`closed_column` with its intermediates: ``(a_delta, u, y, z)`` (``a_delta`` the
+        graph rows of ``Delta z_e``, ``u`` the closed-loop plant inputs, (nw, n_u, 1))."""
         g = self.grid
         a_delta = self.delta(z_e)
         ku = u_e + self.u_v_gamma @ z_e + self.u_v_gamma_rows @ a_delta
@@ -290,7 +301,7 @@ class ActuatorLoop:
         y = g.plant @ u
         z = z_e + g.z_y @ y
         z[:, self.graph.rows] += a_delta + self.b_delta @ y
-        return y[:, :, 0], z[:, :, 0]
+        return a_delta, u, y[:, :, 0], z[:, :, 0]
 
     def closed_output(self, o_v, o_y, direct, y, z, gradient: bool):
         """Closed-loop transfer to an external output whose controller rows are ``o_v`` (nw, m),
@@ -326,9 +337,16 @@ class ActuatorLoop:
             d_total = d_total + d_term
         return d_total
 
-    def closed_transfer_dw(self, value_parts, gradient: bool):
+    def closed_transfer_dw(self, column_parts, gradient: bool):
         """Closed-loop transfer of every point of a :class:`PointResponses` built with
         ``derivative=True``, with its exact frequency derivative.
+
+        Parameters
+        ----------
+        column_parts : tuple
+            :meth:`column_parts` of the points' input columns (reused, not recomputed).
+        gradient : bool
+            Also ``d value / d gamma``.
 
         Returns
         -------
@@ -339,7 +357,7 @@ class ActuatorLoop:
             docstring's formulas differentiated term by term, ``dL = -(dK_uy G + K_uy dG)``).
         """
         g = self.grid
-        y, z = value_parts
+        a_delta, u, y, z = column_parts
         value, d_gamma = self.closed_output(g.o_v, g.o_y, g.direct, y, z, gradient)
         gam = self.gamma if self.gamma.ndim == 2 else self.gamma[None, :]
         rows = self.graph.rows
@@ -349,13 +367,9 @@ class ActuatorLoop:
         d_b_delta = self._delta_dw(g.z_y, g.d_z_y)
         d_k_uy = (g.d_u_y + d_u_v_gamma @ g.z_y + self.u_v_gamma @ g.d_z_y
                   + d_u_v_gamma_rows @ self.b_delta + self.u_v_gamma_rows @ d_b_delta)
-        k_uy = g.u_y + self.u_v_gamma @ g.z_y + self.u_v_gamma_rows @ self.b_delta
-        d_L = -(d_k_uy @ g.plant + k_uy @ g.d_plant)
+        d_L = -(d_k_uy @ g.plant + self.k_uy @ g.d_plant)
         # the input column
-        a_delta = self.delta(g.z_e)
         d_a_delta = self._delta_dw(g.z_e, g.d_z_e)
-        ku = g.u_e + self.u_v_gamma @ g.z_e + self.u_v_gamma_rows @ a_delta
-        u = np.linalg.solve(self.return_difference, ku)
         d_ku = (g.d_u_e + d_u_v_gamma @ g.z_e + self.u_v_gamma @ g.d_z_e
                 + d_u_v_gamma_rows @ a_delta + self.u_v_gamma_rows @ d_a_delta)
         d_u = np.linalg.solve(self.return_difference, d_ku - d_L @ u)
@@ -465,18 +479,12 @@ class PointResponses:
                 target["z_e"][points] = block[:, :n_z]
                 target["u_e"][points] = block[:, n_z:]
 
-        def loop_blocks(block):
-            # views, not copies: the batched products take strided operands as fast
-            z_v = block[:, :n_z, :n_v]
-            return {"z_v": z_v, "z_y": block[:, :n_z, n_v:], "u_v": block[:, n_z:, :n_v],
-                    "u_y": block[:, n_z:, n_v:], "zv": z_v[:, graph.rows][:, :, graph.cols]}
-
         block, d_block = parts[0]
-        for name, value in {**loop_blocks(block), **fields[0]}.items():
+        for name, value in {**loop_blocks(block, n_z, n_v, graph), **fields[0]}.items():
             setattr(self, name, value)
         if derivative:
             self.plant, self.d_plant = plant.responder().evaluate(w, derivative=True)
-            for name, value in {**loop_blocks(d_block), **fields[1]}.items():
+            for name, value in {**loop_blocks(d_block, n_z, n_v, graph), **fields[1]}.items():
                 setattr(self, "d_" + name, value)
         else:
             self.plant = plant.freqresp(w)

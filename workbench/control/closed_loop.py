@@ -472,10 +472,11 @@ class DesignAnalysis:
         points = PointResponses(ic.controller, ic.plant_part, sizes, self.lft.gain_graph, np.concatenate(ws),
                                 np.concatenate(outputs), np.concatenate(inputs), derivative)
         loop = ActuatorLoop(points, np.concatenate(gammas))
-        y, z = loop.closed_column(points.z_e, points.u_e)
+        parts = loop.column_parts(points.z_e, points.u_e)
+        y, z = parts[2:]
         any_gradient = any(b[4] for b in batch)
         if derivative:
-            value, d_gamma, d_w = loop.closed_transfer_dw((y, z), any_gradient)
+            value, d_gamma, d_w = loop.closed_transfer_dw(parts, any_gradient)
         else:
             value, d_gamma = loop.closed_output(points.o_v, points.o_y, points.direct, y, z, any_gradient)
         start = 0
